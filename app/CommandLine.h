@@ -1,0 +1,44 @@
+#pragma once
+
+#include "core/Settings.h"
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace stereoavoid {
+
+// What the command line asks for.
+struct RunOptions {
+    enum class Mode { Gui, Headless };
+    Mode mode = Mode::Gui;
+    Settings settings;
+    std::optional<QString> disparityFile; // --disparity; none: the bundled sample
+    QString logRules;
+};
+
+// The stereo-avoid command line, built from the parameter table so that option names, ranges
+// and help are the same as in profiles and the tuning panel. It is read before any application
+// object exists, so that a bad option or a headless run never needs a display.
+class CommandLine
+{
+public:
+    enum class Outcome { Run, ShowHelp, ShowVersion, BadUsage };
+
+    CommandLine();
+
+    Outcome parse(const QStringList &arguments);
+    const RunOptions &options() const { return m_options; }
+    QString errorText() const { return m_error; }
+    // Needs a QCoreApplication.
+    QString helpText() const { return m_parser.helpText(); }
+
+private:
+    QCommandLineParser m_parser;
+    RunOptions m_options;
+    QString m_error;
+};
+
+} // namespace stereoavoid

@@ -1,0 +1,64 @@
+#include "core/FrameReport.h"
+
+#include <QJsonArray>
+#include <QString>
+
+#include <cmath>
+
+namespace stereoavoid {
+
+namespace {
+
+QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+
+QJsonValue finiteOrNull(double value) { return std::isfinite(value) ? QJsonValue(value) : QJsonValue(); }
+
+} // namespace
+
+QJsonObject toJson(const FrameReport &report)
+{
+    const FrameStats &stats = report.decision.stats;
+    QJsonArray windows;
+    for (int k = 0; k < kWindowCount; ++k) {
+        const WindowStats &w = stats.windows[k];
+        const WindowSummary &s = report.decision.summaries[k];
+        windows.append(QJsonObject{
+            {"name", text(windowName(k))},
+            {"x", w.x},
+            {"width", w.width},
+            {"pixels", static_cast<qint64>(w.pixels)},
+            {"valid", static_cast<qint64>(w.valid)},
+            {"sum", w.sum},
+            {"mean", finiteOrNull(s.mean)},
+            {"above", static_cast<qint64>(w.above)},
+            {"fraction", s.fraction},
+            {"blind", static_cast<qint64>(w.blind)},
+        });
+    }
+
+    const Decisions &d = report.decision.decisions;
+    QJsonObject timings;
+    for (const auto &[stage, ms] : report.timingsMs)
+        timings.insert(text(stage), ms);
+
+    const DecisionParameters &p = report.parameters;
+    return QJsonObject{
+        {"frame", static_cast<qint64>(report.frame)},
+        {"source", text(report.source)},
+        {"width", stats.width},
+        {"height", stats.height},
+        {"method", text(toString(p.method))},
+        {"threshold", p.threshold},
+        {"rate", p.rate},
+        {"invalid", text(toString(p.invalid))},
+        {"band", QJsonArray{stats.rows.top, stats.rows.bottom}},
+        {"windows", windows},
+        {"decisions", QJsonObject{{"mean", text(toString(d.mean))},
+                                  {"threshold", text(toString(d.threshold))},
+                                  {"multi", text(toString(d.multi))}}},
+        {"decision", text(toString(report.decision.suggestion))},
+        {"timing_ms", timings},
+    };
+}
+
+} // namespace stereoavoid

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "core/Decision.h"
+#include "core/DecisionParameters.h"
+
+#include <QJsonObject>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace stereoavoid {
+
+// What one processed frame tells its consumers: the headless JSON line, reports, the stream.
+struct FrameReport {
+    long long frame = 0;
+    std::string source; // where the frame came from (a file name, a camera)
+    DecisionParameters parameters;
+    FrameDecision decision;
+    std::vector<std::pair<std::string, double>> timingsMs; // stage name, milliseconds
+};
+
+// The SPEC's JSON object (section 5). A mean that is not a number (policy exclude with no valid
+// pixel) is written as null.
+QJsonObject toJson(const FrameReport &report);
+
+} // namespace stereoavoid

@@ -1,0 +1,199 @@
+// The stereo-avoid program as a user runs it: JSON output, exit codes and messages.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace {
+
+const QString kTeddy = QStringLiteral(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png");
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run run(const QStringList &arguments)
+{
+    QProcess process;
+    process.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
+    Run r;
+    if (!process.waitForFinished(30000)) {
+        process.kill();
+        process.waitForFinished();
+        return r;
+    }
+    r.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
+    r.out = process.readAllStandardOutput();
+    r.err = process.readAllStandardError();
+    return r;
+}
+
+} // namespace
+
+class TestCli : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+private slots:
+    void teddyMatchesAPlainComputation()
+    {
+        const Run r = run({"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--threshold", "40"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.err.isEmpty());
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 1); // one JSON object per frame, one line each
+        QJsonParseError error;
+        const QJsonObject o = QJsonDocument::fromJson(lines[0], &error).object();
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QCOMPARE(o["width"].toInt(), 450);
+        QCOMPARE(o["height"].toInt(), 375);
+        QCOMPARE(o["threshold"].toDouble(), 40.0);
+        QCOMPARE(o["method"].toString(), QStringLiteral("multi"));
+
+        const cv::Mat stored = cv::imread(kTeddy.toStdString(), cv::IMREAD_UNCHANGED);
+        const QJsonArray windows = o["windows"].toArray();
+        QCOMPARE(windows.size(), 3);
+        for (int k = 0; k < 3; ++k) {
+            long long n = 0, v = 0, a = 0;
+            double s = 0;
+            for (int y = 0; y < stored.rows; ++y) {
+                for (int x = k * stored.cols / 3; x < (k + 1) * stored.cols / 3; ++x, ++n) {
+                    const int raw = stored.at<uchar>(y, x);
+                    if (raw == 0)
+                        continue;
+                    ++v;
+                    s += raw / 4.0;
+                    a += raw / 4.0 > 40.0;
+                }
+            }
+            const QJsonObject w = windows[k].toObject();
+            QCOMPARE(w["pixels"].toInteger(), n);
+            QCOMPARE(w["valid"].toInteger(), v);
+            QCOMPARE(w["above"].toInteger(), a);
+            const double mean = s / double(n);
+            const double fraction = double(a) / double(n);
+            QVERIFY2(std::abs(w["mean"].toDouble() - mean) <= 1e-6 * mean, qPrintable(QString::number(mean)));
+            QVERIFY(std::abs(w["fraction"].toDouble() - fraction) <= 1e-6 * fraction);
+        }
+        // Left 4.0 %, center 3.3 %, right 10.7 % above 40 px: all below r, the center is clearest.
+        QCOMPARE(o["decision"].toString(), QStringLiteral("forward"));
+        QCOMPARE(o["decisions"].toObject()["mean"].toString(), QStringLiteral("forward"));
+    }
+
+    void bundledSampleWithoutSource()
+    {
+        const Run r = run({"--headless", "--method", "mean", "--invalid", "exclude"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(o["source"].toString().startsWith(QLatin1String("sample:")));
+        QCOMPARE(o["width"].toInt(), 450);
+        QCOMPARE(o["invalid"].toString(), QStringLiteral("exclude"));
+        QCOMPARE(o["decision"].toString(), o["decisions"].toObject()["mean"].toString());
+    }
+
+    void band()
+    {
+        const Run r = run({"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--band", "0.5,1"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["band"].toArray(), (QJsonArray{187, 375}));
+        QCOMPARE(o["windows"].toArray()[0].toObject()["pixels"].toInt(), 150 * 188);
+    }
+
+    void helpAndVersion()
+    {
+        const Run help = run({"--help"});
+        QCOMPARE(help.exitCode, 0);
+        for (const char *option : {"--headless", "--disparity", "--threshold", "--rate", "--method", "--invalid",
+                                   "--band", "--disparity-scale", "--disparity-invalid"})
+            QVERIFY2(help.out.contains(option), option);
+        const Run version = run({"--version"});
+        QCOMPARE(version.exitCode, 0);
+        QVERIFY(version.out.startsWith("stereo-avoid 0."));
+    }
+
+    void badUsage_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("unknown option") << QStringList{"--headless", "--speed", "3"} << "Unknown option 'speed'";
+        QTest::newRow("rate out of range") << QStringList{"--headless", "--rate", "1.5"}
+                                           << "--rate: 1.5 is out of range; allowed: a number from 0 to 1";
+        QTest::newRow("negative threshold") << QStringList{"--headless", "--threshold", "-5"}
+                                            << "--threshold: -5 is out of range; allowed: a number from 0 to 1024";
+        QTest::newRow("threshold not a number") << QStringList{"--headless", "--threshold", "near"}
+                                                << "--threshold: 'near' is not a number";
+        QTest::newRow("unknown method") << QStringList{"--headless", "--method", "median"}
+                                        << "--method: 'median' is not a valid choice; allowed: mean, threshold or multi";
+        QTest::newRow("unknown invalid policy") << QStringList{"--headless", "--invalid", "ignore"}
+                                                << "allowed: zero, exclude or obstacle";
+        QTest::newRow("band upside down") << QStringList{"--headless", "--band", "0.9,0.1"} << "--band: 0.9,0.1 is out of range";
+        QTest::newRow("band with no whole row") << QStringList{"--headless", "--band", "0.5,0.501"}
+                                                << "--band: 0.5,0.501 selects no whole row of the 375-row map";
+        QTest::newRow("option without its value") << QStringList{"--headless", "--threshold"} << "Missing value after '--threshold'";
+        QTest::newRow("stray argument") << QStringList{"--headless", "disp.png"} << "unexpected argument 'disp.png'";
+        QTest::newRow("an option given twice") << QStringList{"--headless", "--rate", "0.1", "--rate", "0.3"}
+                                               << "--rate is given 2 times";
+        QTest::newRow("bad option without --headless needs no display")
+            << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
+    }
+
+    void badUsage()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        const Run r = run(arguments);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.out.isEmpty());
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains(message), qPrintable(err));
+        QCOMPARE(err.count(QLatin1Char('\n')), 1); // one line
+    }
+
+    void badInput_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("missing file") << "nowhere.png" << "no such file";
+        QTest::newRow("not an image") << "readme.png" << "not an image";
+        QTest::newRow("truncated PNG") << "truncated.png" << "truncated PNG";
+        QTest::newRow("empty file") << "empty.pgm" << "the file is empty";
+        QTest::newRow("a directory") << "." << "is a directory";
+    }
+
+    void badInput()
+    {
+        QFETCH(QString, name);
+        QFETCH(QString, problem);
+        std::ofstream(m_dir.filePath(QStringLiteral("readme.png")).toStdString()) << "plain text\n";
+        std::ofstream(m_dir.filePath(QStringLiteral("empty.pgm")).toStdString());
+        {
+            std::ifstream in(kTeddy.toStdString(), std::ios::binary);
+            const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            std::ofstream(m_dir.filePath(QStringLiteral("truncated.png")).toStdString(), std::ios::binary)
+                << bytes.substr(0, bytes.size() - 100);
+        }
+        const QString path = m_dir.filePath(name);
+        const Run r = run({"--headless", "--disparity", path});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY(r.out.isEmpty());
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.startsWith(QStringLiteral("stereo-avoid: ") + path + QStringLiteral(": ")), qPrintable(err));
+        QVERIFY2(err.contains(problem), qPrintable(err));
+        QCOMPARE(err.count(QLatin1Char('\n')), 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"

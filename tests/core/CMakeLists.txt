@@ -1,0 +1,5 @@
+stereoavoid_add_test(tst_windowstats SOURCES tst_windowstats.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_decision SOURCES tst_decision.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_disparityreader SOURCES tst_disparityreader.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_parametertable SOURCES tst_parametertable.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_framereport SOURCES tst_framereport.cpp LIBRARIES StereoAvoid::Core)
