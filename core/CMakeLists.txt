@@ -15,6 +15,8 @@ add_library(stereoavoid_core STATIC
     FrameReport.h FrameReport.cpp
     Logging.h Logging.cpp
     BundledSample.h BundledSample.cpp
+    StereoCalibration.h StereoCalibration.cpp
+    CalibrationReader.h CalibrationReader.cpp
 )
 add_library(StereoAvoid::Core ALIAS stereoavoid_core)
 
