@@ -4,6 +4,8 @@
 
 #include <QCommandLineOption>
 
+#include <cmath>
+
 
 namespace stereoavoid {
 
@@ -41,6 +43,20 @@ CommandLine::CommandLine()
                         QStringLiteral("Decide on a given disparity map (8- or 16-bit PNG/PGM, float PFM) "
                                        "instead of capturing."),
                         QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("left"), QStringLiteral("Left (reference) image of a stereo pair."),
+                        QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("right"), QStringLiteral("Right image of a stereo pair."), QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("calibration"),
+                        QStringLiteral("Stereo calibration: OpenCV YAML/XML (M1 D1 M2 D2 R T ...), a ROS camera_info "
+                                       "pair (left.yaml, right.yaml) or BoofCV stereo.yaml. Without it, pairs are "
+                                       "taken as rectified."),
+                        QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("save-disparity"),
+                        QStringLiteral("Save the disparity map as a 16-bit PNG, value = round(d x 256), 0 = invalid."),
+                        QStringLiteral("PATH")});
+    m_parser.addOption({QStringLiteral("save-rectified"),
+                        QStringLiteral("Save the rectified pair into DIR as NNNNNN_left.png and NNNNNN_right.png."),
+                        QStringLiteral("DIR")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -97,17 +113,63 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
             m_error = QStringLiteral("--%1 is given %2 times; give it once").arg(name).arg(values.size());
             return Outcome::BadUsage;
         }
-        const auto applied = applyParameter(m_options.settings, spec.key, values.constFirst().toStdString());
+        QString value = values.constFirst();
+        if (spec.key == "threshold" && value.endsWith(QLatin1Char('m'))) {
+            // T as a distance; it becomes pixels once the calibration is known.
+            bool ok = false;
+            const double metres = value.chopped(1).toDouble(&ok);
+            if (!ok || !(metres > 0.0) || !std::isfinite(metres)) {
+                m_error = QStringLiteral("--threshold: '%1' is not a distance; allowed: pixels (120) or metres "
+                                         "greater than 0 (0.5m)")
+                              .arg(value);
+                return Outcome::BadUsage;
+            }
+            m_options.thresholdMetres = metres;
+            continue;
+        }
+        const auto applied = applyParameter(m_options.settings, spec.key, value.toStdString());
         if (!applied) {
             m_error = QStringLiteral("--%1: %2").arg(name, QString::fromStdString(applied.error()));
             return Outcome::BadUsage;
         }
     }
 
+    if (auto valid = m_options.settings.matcher.validate(); !valid) {
+        m_error = QString::fromStdString(valid.error());
+        return Outcome::BadUsage;
+    }
+
+    const auto optionalValue = [this](const char *name) -> std::optional<QString> {
+        const QString key = QString::fromLatin1(name);
+        return m_parser.isSet(key) ? std::optional(m_parser.value(key)) : std::nullopt;
+    };
+    m_options.disparityFile = optionalValue("disparity");
+    m_options.leftFile = optionalValue("left");
+    m_options.rightFile = optionalValue("right");
+    m_options.calibrationFile = optionalValue("calibration");
+    m_options.saveDisparity = m_parser.value(QStringLiteral("save-disparity"));
+    m_options.saveRectifiedDir = m_parser.value(QStringLiteral("save-rectified"));
+    if (m_options.leftFile.has_value() != m_options.rightFile.has_value()) {
+        m_error = m_options.leftFile ? QStringLiteral("--left needs --right: a stereo pair is two images")
+                                     : QStringLiteral("--right needs --left: a stereo pair is two images");
+        return Outcome::BadUsage;
+    }
+    if (m_options.disparityFile && m_options.leftFile) {
+        m_error = QStringLiteral("--disparity and --left/--right are two sources; give exactly one");
+        return Outcome::BadUsage;
+    }
+    if (m_options.disparityFile && (m_options.calibrationFile || !m_options.saveRectifiedDir.isEmpty())) {
+        m_error = QStringLiteral("--disparity decides on a given map: --calibration and --save-rectified need "
+                                 "a stereo pair (--left/--right)");
+        return Outcome::BadUsage;
+    }
+    if (m_options.thresholdMetres && !m_options.calibrationFile) {
+        m_error = QStringLiteral("--threshold in metres needs a calibration (--calibration) to become pixels");
+        return Outcome::BadUsage;
+    }
+
     m_options.mode = m_parser.isSet(QStringLiteral("headless")) ? RunOptions::Mode::Headless
                                                                 : RunOptions::Mode::Gui;
-    if (m_parser.isSet(QStringLiteral("disparity")))
-        m_options.disparityFile = m_parser.value(QStringLiteral("disparity"));
     m_options.logRules = m_parser.value(QStringLiteral("log-rules"));
     return Outcome::Run;
 }

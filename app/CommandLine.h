@@ -15,8 +15,16 @@ struct RunOptions {
     enum class Mode { Gui, Headless };
     Mode mode = Mode::Gui;
     Settings settings;
-    std::optional<QString> disparityFile; // --disparity; none: the bundled sample
+    std::optional<QString> disparityFile; // --disparity
+    std::optional<QString> leftFile;      // --left / --right: a stereo pair
+    std::optional<QString> rightFile;
+    std::optional<QString> calibrationFile;
+    std::optional<double> thresholdMetres; // --threshold given as "0.5m"
+    QString saveDisparity;
+    QString saveRectifiedDir;
     QString logRules;
+
+    bool hasPair() const { return leftFile.has_value(); }
 };
 
 // The stereo-avoid command line, built from the parameter table so that option names, ranges

@@ -17,7 +17,7 @@ std::expected<LoadedDisparity, std::string> loadDisparity(const RunOptions &opti
     auto map = BundledSample::disparityMap();
     if (!map)
         return std::unexpected(map.error());
-    return LoadedDisparity{std::move(*map), BundledSample::kName};
+    return LoadedDisparity{std::move(*map), BundledSample::kDisparityName};
 }
 
 } // namespace stereoavoid

@@ -8,15 +8,34 @@ add_library(stereoavoid_core STATIC
     EnumNames.cpp
     DisparityMap.h DisparityMap.cpp
     DisparityReader.h DisparityReader.cpp
+    DisparityWriter.h DisparityWriter.cpp
+    DisparityScore.h DisparityScore.cpp
     WindowStats.h WindowStats.cpp
     Decision.h Decision.cpp
     Settings.h
+    MatcherParameters.h MatcherParameters.cpp
+    StereoMatcher.h StereoMatcher.cpp
+    Rectifier.h Rectifier.cpp
+    StereoProcessor.h StereoProcessor.cpp
+    ImagePairReader.h ImagePairReader.cpp
+    SettingsJson.h SettingsJson.cpp
     ParameterTable.h ParameterTable.cpp
     FrameReport.h FrameReport.cpp
     Logging.h Logging.cpp
     BundledSample.h BundledSample.cpp
     StereoCalibration.h StereoCalibration.cpp
     CalibrationReader.h CalibrationReader.cpp
+    capture/FrameSource.h capture/FrameSource.cpp
+    capture/PacedClock.h capture/PacedClock.cpp
+    capture/StereoPairListing.h capture/StereoPairListing.cpp
+    capture/ImageSequenceSource.h capture/ImageSequenceSource.cpp
+    capture/SideBySideVideoSource.h capture/SideBySideVideoSource.cpp
+    capture/SessionRecorder.h capture/SessionRecorder.cpp
+    capture/ReplaySource.h capture/ReplaySource.cpp
+    capture/Dc1394Bus.h
+    capture/LibDc1394Bus.h capture/LibDc1394Bus.cpp
+    capture/BumblebeeImage.h capture/BumblebeeImage.cpp
+    capture/Bumblebee2Camera.h capture/Bumblebee2Camera.cpp
 )
 add_library(StereoAvoid::Core ALIAS stereoavoid_core)
 
@@ -24,12 +43,24 @@ target_include_directories(stereoavoid_core PUBLIC
     ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(stereoavoid_core
-    PUBLIC Qt6::Core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d Eigen3::Eigen
-    PRIVATE StereoAvoid::Warnings)
+    PUBLIC Qt6::Core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio Eigen3::Eigen
+    PRIVATE StereoAvoid::Warnings PkgConfig::DC1394)
 # OpenMP SIMD pragmas only: vectorised reductions without a threading runtime.
 target_compile_options(stereoavoid_core PRIVATE -fopenmp-simd)
 
 qt_add_resources(stereoavoid_core "bundled_sample"
     PREFIX "/samples"
     BASE "${PROJECT_SOURCE_DIR}/resources/samples"
-    FILES "${PROJECT_SOURCE_DIR}/resources/samples/middlebury-teddy/disp2.png")
+    FILES
+        "${PROJECT_SOURCE_DIR}/resources/samples/middlebury-teddy/disp2.png"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/stereo.yaml"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/chair01_left.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/chair01_right.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/garden01_left.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/garden01_right.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/lantern01_left.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/lantern01_right.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/stones01_left.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/stones01_right.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/wall01_left.jpg"
+        "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/wall01_right.jpg")

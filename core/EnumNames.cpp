@@ -1,5 +1,6 @@
 #include "core/Direction.h"
 #include "core/DecisionParameters.h"
+#include "core/MatcherParameters.h"
 
 #include <array>
 #include <utility>
@@ -48,7 +49,31 @@ constexpr std::array<std::pair<InvalidPolicy, std::string_view>, 3> kPolicies{{
     {InvalidPolicy::Obstacle, "obstacle"},
 }};
 
+constexpr std::array<std::pair<MatcherKind, std::string_view>, 2> kMatchers{{
+    {MatcherKind::BlockMatching, "bm"},
+    {MatcherKind::SemiGlobal, "sgbm"},
+}};
+
+constexpr std::array<std::pair<PreFilter, std::string_view>, 2> kPreFilters{{
+    {PreFilter::NormalizedResponse, "normalized"},
+    {PreFilter::XSobel, "xsobel"},
+}};
+
+constexpr std::array<std::pair<SemiGlobalMode, std::string_view>, 4> kModes{{
+    {SemiGlobalMode::Sgbm, "sgbm"},
+    {SemiGlobalMode::FullDp, "hh"},
+    {SemiGlobalMode::Sgbm3Way, "sgbm3way"},
+    {SemiGlobalMode::Hh4, "hh4"},
+}};
+
 } // namespace
+
+std::string_view toString(MatcherKind kind) { return nameOf(kMatchers, kind); }
+std::optional<MatcherKind> matcherKindFromString(std::string_view text) { return lookup(kMatchers, text); }
+std::string_view toString(PreFilter filter) { return nameOf(kPreFilters, filter); }
+std::optional<PreFilter> preFilterFromString(std::string_view text) { return lookup(kPreFilters, text); }
+std::string_view toString(SemiGlobalMode mode) { return nameOf(kModes, mode); }
+std::optional<SemiGlobalMode> semiGlobalModeFromString(std::string_view text) { return lookup(kModes, text); }
 
 std::string_view toString(Direction direction) { return nameOf(kDirections, direction); }
 std::optional<Direction> directionFromString(std::string_view text) { return lookup(kDirections, text); }

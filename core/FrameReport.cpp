@@ -22,7 +22,7 @@ QJsonObject toJson(const FrameReport &report)
     for (int k = 0; k < kWindowCount; ++k) {
         const WindowStats &w = stats.windows[k];
         const WindowSummary &s = report.decision.summaries[k];
-        windows.append(QJsonObject{
+        QJsonObject window{
             {"name", text(windowName(k))},
             {"x", w.x},
             {"width", w.width},
@@ -33,7 +33,10 @@ QJsonObject toJson(const FrameReport &report)
             {"above", static_cast<qint64>(w.above)},
             {"fraction", s.fraction},
             {"blind", static_cast<qint64>(w.blind)},
-        });
+        };
+        if (report.calibration)
+            window.insert("mean_depth_m", finiteOrNull(report.calibration->depthOf(s.mean)));
+        windows.append(window);
     }
 
     const Decisions &d = report.decision.decisions;
@@ -42,7 +45,7 @@ QJsonObject toJson(const FrameReport &report)
         timings.insert(text(stage), ms);
 
     const DecisionParameters &p = report.parameters;
-    return QJsonObject{
+    QJsonObject object{
         {"frame", static_cast<qint64>(report.frame)},
         {"source", text(report.source)},
         {"width", stats.width},
@@ -58,7 +61,15 @@ QJsonObject toJson(const FrameReport &report)
                                   {"multi", text(toString(d.multi))}}},
         {"decision", text(toString(report.decision.suggestion))},
         {"timing_ms", timings},
+        {"blind_columns", stats.blindColumns},
     };
+    if (report.calibration) {
+        const StereoCalibration &c = *report.calibration;
+        object.insert("calibration", QJsonObject{{"focal_px", c.focalLength()},
+                                                 {"baseline_m", c.baseline()},
+                                                 {"threshold_m", finiteOrNull(c.depthOf(p.threshold))}});
+    }
+    return object;
 }
 
 } // namespace stereoavoid

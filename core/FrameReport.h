@@ -2,9 +2,11 @@
 
 #include "core/Decision.h"
 #include "core/DecisionParameters.h"
+#include "core/StereoCalibration.h"
 
 #include <QJsonObject>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,10 +20,12 @@ struct FrameReport {
     DecisionParameters parameters;
     FrameDecision decision;
     std::vector<std::pair<std::string, double>> timingsMs; // stage name, milliseconds
+    std::optional<StereoCalibration> calibration;          // distances beside pixels when known
 };
 
 // The SPEC's JSON object (section 5). A mean that is not a number (policy exclude with no valid
-// pixel) is written as null.
+// pixel) is written as null. With a calibration, distances come beside pixels: the threshold as
+// a distance, and per window the distance of its mean disparity.
 QJsonObject toJson(const FrameReport &report);
 
 } // namespace stereoavoid

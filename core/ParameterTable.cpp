@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace stereoavoid {
 
@@ -25,71 +26,83 @@ std::expected<double, std::string> parseNumber(std::string_view text)
     return value;
 }
 
+// Builders for the common shapes of row; `field` gives access to the setting.
+template <typename Field>
+ParameterSpec numberRow(std::string_view key, std::string_view label, std::string_view group, ParameterKind kind,
+                        double minimum, double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    ParameterSpec p;
+    p.key = key;
+    p.label = label;
+    p.group = group;
+    p.kind = kind;
+    p.minimum = minimum;
+    p.maximum = maximum;
+    p.unit = unit;
+    p.help = help;
+    p.read = [field](const Settings &s) { return ParameterValue(double(field(const_cast<Settings &>(s)))); };
+    p.write = [field](Settings &s, const ParameterValue &v) {
+        auto &target = field(s);
+        target = static_cast<std::remove_reference_t<decltype(target)>>(std::get<double>(v));
+    };
+    return p;
+}
+
+template <typename Field>
+ParameterSpec integerRow(std::string_view key, std::string_view label, std::string_view group, double minimum,
+                         double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    return numberRow(key, label, group, ParameterKind::Integer, minimum, maximum, unit, help, field);
+}
+
+template <typename Field>
+ParameterSpec realRow(std::string_view key, std::string_view label, std::string_view group, double minimum,
+                      double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    return numberRow(key, label, group, ParameterKind::Real, minimum, maximum, unit, help, field);
+}
+
+// A choice stored as an enum with toString / fromString functions.
+template <typename Field, typename Parse>
+ParameterSpec choiceRow(std::string_view key, std::string_view label, std::string_view group,
+                        std::vector<std::string_view> choices, std::string_view help, Field field, Parse parse)
+{
+    ParameterSpec p;
+    p.key = key;
+    p.label = label;
+    p.group = group;
+    p.kind = ParameterKind::Choice;
+    p.choices = std::move(choices);
+    p.help = help;
+    p.read = [field](const Settings &s) {
+        return ParameterValue(std::string(toString(field(const_cast<Settings &>(s)))));
+    };
+    p.write = [field, parse](Settings &s, const ParameterValue &v) { field(s) = *parse(std::get<std::string>(v)); };
+    return p;
+}
+
 std::vector<ParameterSpec> makeTable()
 {
-    std::vector<ParameterSpec> table;
-    const auto real = [](const ParameterValue &v) { return std::get<double>(v); };
-    const auto text = [](const ParameterValue &v) { return std::get<std::string>(v); };
+    std::vector<ParameterSpec> t;
 
-    {
-        ParameterSpec p;
-        p.key = "method";
-        p.label = "Decision method";
-        p.group = "decision";
-        p.kind = ParameterKind::Choice;
-        p.choices = {"mean", "threshold", "multi"};
-        p.help = "mean: the window with the smallest mean disparity; threshold: forward unless the "
-                 "center has too many pixels above T, then the side with the smaller mean; multi: "
-                 "the window with the fewest pixels above T, or turn around if all are blocked";
-        p.read = [](const Settings &s) { return ParameterValue(std::string(toString(s.decision.method))); };
-        p.write = [text](Settings &s, const ParameterValue &v) {
-            s.decision.method = *decisionMethodFromString(text(v));
-        };
-        table.push_back(std::move(p));
-    }
-    {
-        ParameterSpec p;
-        p.key = "threshold";
-        p.label = "Threshold T";
-        p.group = "decision";
-        p.kind = ParameterKind::Real;
-        p.minimum = 0.0;
-        p.maximum = 1024.0;
-        p.unit = "px";
-        p.help = "disparity above which a pixel counts as a near obstacle (120 px is about 0.5 m "
-                 "for a Bumblebee2 at 640x480)";
-        p.read = [](const Settings &s) { return ParameterValue(s.decision.threshold); };
-        p.write = [real](Settings &s, const ParameterValue &v) { s.decision.threshold = real(v); };
-        table.push_back(std::move(p));
-    }
-    {
-        ParameterSpec p;
-        p.key = "rate";
-        p.label = "Rate r";
-        p.group = "decision";
-        p.kind = ParameterKind::Real;
-        p.minimum = 0.0;
-        p.maximum = 1.0;
-        p.help = "fraction of a window's pixels above T at which the window counts as blocked";
-        p.read = [](const Settings &s) { return ParameterValue(s.decision.rate); };
-        p.write = [real](Settings &s, const ParameterValue &v) { s.decision.rate = real(v); };
-        table.push_back(std::move(p));
-    }
-    {
-        ParameterSpec p;
-        p.key = "invalid";
-        p.label = "Invalid pixels";
-        p.group = "decision";
-        p.kind = ParameterKind::Choice;
-        p.choices = {"zero", "exclude", "obstacle"};
-        p.help = "zero: count as disparity 0 (as the paper); exclude: leave out of means and rates; "
-                 "obstacle: count as the largest disparity of the search range";
-        p.read = [](const Settings &s) { return ParameterValue(std::string(toString(s.decision.invalid))); };
-        p.write = [text](Settings &s, const ParameterValue &v) {
-            s.decision.invalid = *invalidPolicyFromString(text(v));
-        };
-        table.push_back(std::move(p));
-    }
+    // Decision (SPEC sections 3 and 4).
+    t.push_back(choiceRow(
+        "method", "Decision method", "decision", {"mean", "threshold", "multi"},
+        "mean: the window with the smallest mean disparity; threshold: forward unless the center has too "
+        "many pixels above T, then the side with the smaller mean; multi: the window with the fewest pixels "
+        "above T, or turn around if all are blocked",
+        [](Settings &s) -> auto & { return s.decision.method; }, decisionMethodFromString));
+    t.push_back(realRow("threshold", "Threshold T", "decision", 0.0, 1024.0, "px",
+                        "disparity above which a pixel counts as a near obstacle (120 px is about 0.5 m for a "
+                        "Bumblebee2 at 640x480)",
+                        [](Settings &s) -> auto & { return s.decision.threshold; }));
+    t.push_back(realRow("rate", "Rate r", "decision", 0.0, 1.0, "",
+                        "fraction of a window's pixels above T at which the window counts as blocked",
+                        [](Settings &s) -> auto & { return s.decision.rate; }));
+    t.push_back(choiceRow("invalid", "Invalid pixels", "decision", {"zero", "exclude", "obstacle"},
+                          "zero: count as disparity 0 (as the paper); exclude: leave out of means and rates; "
+                          "obstacle: count as the largest disparity of the search range",
+                          [](Settings &s) -> auto & { return s.decision.invalid; }, invalidPolicyFromString));
     {
         ParameterSpec p;
         p.key = "band";
@@ -98,74 +111,98 @@ std::vector<ParameterSpec> makeTable()
         p.kind = ParameterKind::Fractions;
         p.minimum = 0.0;
         p.maximum = 1.0;
-        p.help = "rows used for the statistics as TOP,BOTTOM fractions of the height, rounded down "
-                 "to whole rows";
+        p.help = "rows used for the statistics as TOP,BOTTOM fractions of the height, rounded down to whole rows";
         p.read = [](const Settings &s) { return ParameterValue(s.decision.band); };
         p.write = [](Settings &s, const ParameterValue &v) { s.decision.band = std::get<Band>(v); };
-        table.push_back(std::move(p));
+        t.push_back(std::move(p));
     }
+
+    // Disparity map files.
     {
-        ParameterSpec p;
-        p.key = "disparity-scale";
-        p.label = "Disparity scale";
-        p.group = "input";
-        p.kind = ParameterKind::Real;
-        p.minimum = 0.0;
+        ParameterSpec p = realRow("disparity-scale", "Disparity scale", "input", 0.0, 65536.0, "",
+                                  "a map file's stored value divided by this is the disparity in pixels",
+                                  [](Settings &s) -> auto & { return s.disparityEncoding.scale; });
         p.minimumExclusive = true;
-        p.maximum = 65536.0;
-        p.help = "a map file's stored value divided by this is the disparity in pixels";
-        p.read = [](const Settings &s) { return ParameterValue(s.disparityEncoding.scale); };
-        p.write = [real](Settings &s, const ParameterValue &v) { s.disparityEncoding.scale = real(v); };
-        table.push_back(std::move(p));
+        t.push_back(std::move(p));
     }
+    t.push_back(realRow("disparity-invalid", "Invalid stored value", "input", -1e9, 1e9, "",
+                        "the stored value that means no disparity (NaN and infinity always do)",
+                        [](Settings &s) -> auto & { return s.disparityEncoding.invalidValue; }));
+
+    // Stereo matching (OpenCV StereoBM / StereoSGBM, with their meanings).
     {
-        ParameterSpec p;
-        p.key = "disparity-invalid";
-        p.label = "Invalid stored value";
-        p.group = "input";
-        p.kind = ParameterKind::Real;
-        p.minimum = -1e9;
-        p.maximum = 1e9;
-        p.help = "the stored value that means no disparity (NaN and infinity always do)";
-        p.read = [](const Settings &s) { return ParameterValue(s.disparityEncoding.invalidValue); };
-        p.write = [real](Settings &s, const ParameterValue &v) { s.disparityEncoding.invalidValue = real(v); };
-        table.push_back(std::move(p));
-    }
-    {
-        ParameterSpec p;
-        p.key = "min-disparity";
-        p.label = "Minimum disparity";
-        p.group = "stereo";
-        p.kind = ParameterKind::Integer;
-        p.minimum = -1024;
-        p.maximum = 1024;
-        p.unit = "px";
-        p.help = "smallest disparity searched";
-        p.read = [](const Settings &s) { return ParameterValue(double(s.searchRange.minDisparity)); };
-        p.write = [real](Settings &s, const ParameterValue &v) {
-            s.searchRange.minDisparity = static_cast<int>(real(v));
+        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"bm", "sgbm"},
+                                    "bm: SAD block matching (the paper's method, OpenCV StereoBM); sgbm: "
+                                    "semi-global matching (OpenCV StereoSGBM). Choosing a matcher loads its own "
+                                    "defaults (block 15 for bm; block 3, pre-filter cap 63, uniqueness 10 for "
+                                    "sgbm); the search range is kept",
+                                    [](Settings &s) -> auto & { return s.matcher.kind; }, matcherKindFromString);
+        p.write = [](Settings &s, const ParameterValue &v) {
+            const SearchRange range = s.matcher.range;
+            s.matcher = MatcherParameters::defaultsFor(*matcherKindFromString(std::get<std::string>(v)));
+            s.matcher.range = range;
         };
-        table.push_back(std::move(p));
+        t.push_back(std::move(p));
     }
+    t.push_back(integerRow("min-disparity", "Minimum disparity", "stereo", -1024, 1024, "px",
+                           "smallest disparity searched",
+                           [](Settings &s) -> auto & { return s.matcher.range.minDisparity; }));
     {
-        ParameterSpec p;
-        p.key = "num-disparities";
-        p.label = "Number of disparities";
-        p.group = "stereo";
-        p.kind = ParameterKind::Integer;
-        p.minimum = 16;
-        p.maximum = 1024;
+        ParameterSpec p = integerRow("num-disparities", "Number of disparities", "stereo", 16, 1024, "px",
+                                     "size of the disparity search range; OpenCV's matchers search nothing in "
+                                     "the leftmost min + num columns",
+                                     [](Settings &s) -> auto & { return s.matcher.range.numDisparities; });
         p.multipleOf = 16;
-        p.unit = "px";
-        p.help = "size of the disparity search range; the leftmost min + num columns are blind to "
-                 "OpenCV's matchers";
-        p.read = [](const Settings &s) { return ParameterValue(double(s.searchRange.numDisparities)); };
-        p.write = [real](Settings &s, const ParameterValue &v) {
-            s.searchRange.numDisparities = static_cast<int>(real(v));
-        };
-        table.push_back(std::move(p));
+        t.push_back(std::move(p));
     }
-    return table;
+    {
+        ParameterSpec p = integerRow("block-size", "Block size", "stereo", 1, 255, "px",
+                                     "side of the square correlation window (SAD for bm: 5 or more)",
+                                     [](Settings &s) -> auto & { return s.matcher.blockSize; });
+        p.odd = true;
+        t.push_back(std::move(p));
+    }
+    t.push_back(choiceRow("pre-filter-type", "Pre-filter", "stereo", {"normalized", "xsobel"},
+                          "bm: normalised response or horizontal Sobel pre-filter",
+                          [](Settings &s) -> auto & { return s.matcher.preFilterType; }, preFilterFromString));
+    {
+        ParameterSpec p = integerRow("pre-filter-size", "Pre-filter size", "stereo", 5, 255, "px",
+                                     "bm: window of the normalised response pre-filter",
+                                     [](Settings &s) -> auto & { return s.matcher.preFilterSize; });
+        p.odd = true;
+        t.push_back(std::move(p));
+    }
+    t.push_back(integerRow("pre-filter-cap", "Pre-filter cap", "stereo", 1, 63, "",
+                           "truncation of the pre-filtered image",
+                           [](Settings &s) -> auto & { return s.matcher.preFilterCap; }));
+    t.push_back(integerRow("texture-threshold", "Texture threshold", "stereo", 0, 100000, "",
+                           "bm: a block whose texture is below this has no disparity",
+                           [](Settings &s) -> auto & { return s.matcher.textureThreshold; }));
+    t.push_back(integerRow("uniqueness-ratio", "Uniqueness ratio", "stereo", 0, 100, "%",
+                           "margin by which the best cost must beat the second best",
+                           [](Settings &s) -> auto & { return s.matcher.uniquenessRatio; }));
+    t.push_back(integerRow("speckle-window-size", "Speckle window", "stereo", 0, 10000, "px",
+                           "largest blob of disparity treated as noise and removed (0: off)",
+                           [](Settings &s) -> auto & { return s.matcher.speckleWindowSize; }));
+    t.push_back(integerRow("speckle-range", "Speckle range", "stereo", 0, 1024, "px",
+                           "largest disparity step inside one connected blob",
+                           [](Settings &s) -> auto & { return s.matcher.speckleRange; }));
+    t.push_back(integerRow("disp12-max-diff", "Left-right check", "stereo", -1, 1024, "px",
+                           "largest left-right disparity difference kept (-1: no check)",
+                           [](Settings &s) -> auto & { return s.matcher.disp12MaxDiff; }));
+    t.push_back(integerRow("p1", "SGBM P1", "stereo", 0, 1000000, "",
+                           "sgbm: penalty for a disparity change of 1 between neighbours (0: 8 x channels x "
+                           "block size squared)",
+                           [](Settings &s) -> auto & { return s.matcher.p1; }));
+    t.push_back(integerRow("p2", "SGBM P2", "stereo", 0, 1000000, "",
+                           "sgbm: penalty for larger disparity changes, above P1 (0: 32 x channels x block "
+                           "size squared)",
+                           [](Settings &s) -> auto & { return s.matcher.p2; }));
+    t.push_back(choiceRow("sgbm-mode", "SGBM mode", "stereo", {"sgbm", "hh", "sgbm3way", "hh4"},
+                          "sgbm: 5 directions; hh: full 8-direction dynamic programming; sgbm3way: faster; "
+                          "hh4: 4 directions",
+                          [](Settings &s) -> auto & { return s.matcher.mode; }, semiGlobalModeFromString));
+    return t;
 }
 
 } // namespace
@@ -175,7 +212,7 @@ std::string ParameterSpec::allowed() const
     switch (kind) {
     case ParameterKind::Integer:
         return "a whole number from " + number(minimum) + " to " + number(maximum)
-            + (multipleOf > 1 ? ", a multiple of " + std::to_string(multipleOf) : "");
+            + (multipleOf > 1 ? ", a multiple of " + std::to_string(multipleOf) : "") + (odd ? ", odd" : "");
     case ParameterKind::Real:
         if (minimumExclusive)
             return "a number greater than " + number(minimum) + " and at most " + number(maximum);
@@ -209,6 +246,8 @@ std::expected<ParameterValue, std::string> ParameterSpec::parse(std::string_view
         if (kind == ParameterKind::Integer) {
             if (*value != std::floor(*value))
                 return std::unexpected("'" + std::string(text) + "' is not a whole number; allowed: " + allowed());
+            if (odd && static_cast<long long>(*value) % 2 == 0)
+                return std::unexpected(std::string(text) + " is not odd; allowed: " + allowed());
             if (static_cast<long long>(*value) % multipleOf != 0)
                 return std::unexpected(std::string(text) + " is not a multiple of "
                                        + std::to_string(multipleOf) + "; allowed: " + allowed());

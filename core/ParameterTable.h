@@ -32,6 +32,7 @@ struct ParameterSpec {
     double maximum = 0.0;
     bool minimumExclusive = false;
     int multipleOf = 1;
+    bool odd = false;
     std::vector<std::string_view> choices;
     std::string_view unit;
     std::string_view help;

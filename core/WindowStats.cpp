@@ -90,6 +90,7 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
     stats.height = map.height();
     stats.rows = rowsOfBand(band, map.height());
     stats.threshold = threshold;
+    stats.blindColumns = std::clamp(map.blindColumns, 0, map.width());
     stats.windows = windowColumns(map.width());
 
     const float t = floatThreshold(threshold);

@@ -41,6 +41,7 @@ struct FrameStats {
     int height = 0;
     RowRange rows;
     double threshold = 0.0;
+    int blindColumns = 0; // leftmost columns where nothing was searched
     std::array<WindowStats, kWindowCount> windows{};
 };
 

@@ -153,7 +153,7 @@ void MainWindow::reevaluate()
     report.parameters = m_settings.decisionParameters();
     report.decision = evaluate(m_map, report.parameters);
 
-    const DisparityColorizer colorizer(m_settings.searchRange.minDisparity, m_settings.searchRange.maxDisparity());
+    const DisparityColorizer colorizer(m_settings.matcher.range.minDisparity, m_settings.matcher.range.maxDisparity());
     cv::Mat1b above;
     cv::compare(m_map.pixels, report.parameters.threshold, above, cv::CMP_GT);
     QImage mask(above.cols, above.rows, QImage::Format_Alpha8);

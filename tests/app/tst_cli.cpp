@@ -2,6 +2,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -14,6 +15,7 @@
 namespace {
 
 const QString kTeddy = QStringLiteral(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png");
+const QString kBumblebee = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
 
 struct Run {
     int exitCode = -1;
@@ -111,6 +113,52 @@ private slots:
         QCOMPARE(o["windows"].toArray()[0].toObject()["pixels"].toInt(), 150 * 188);
     }
 
+    void rawBumblebeePairToDecision()
+    {
+        const QString rectified = m_dir.filePath(QStringLiteral("rectified"));
+        const QString disparity = m_dir.filePath(QStringLiteral("chair-disparity.png"));
+        const Run r = run({"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right", kBumblebee + "chair01_right.jpg",
+                           "--calibration", kBumblebee + "stereo.yaml", "--save-disparity", disparity,
+                           "--save-rectified", rectified});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["width"].toInt(), 640);
+        QCOMPARE(o["blind_columns"].toInt(), 256); // 0 + 256 disparities: the whole left window
+        const QJsonArray windows = o["windows"].toArray();
+        QCOMPARE(windows[0].toObject()["blind"].toInt(), 480 * 213);
+        QCOMPARE(windows[0].toObject()["valid"].toInt(), 0);
+        QCOMPARE(windows[1].toObject()["blind"].toInt(), 480 * (256 - 213));
+        const QJsonObject calibration = o["calibration"].toObject();
+        QVERIFY(std::abs(calibration["baseline_m"].toDouble() - 0.120) < 0.002);
+        // Rectified f is 494 px (alpha 0 crops the strong barrel distortion): T = 120 px is 0.494 m.
+        QVERIFY(std::abs(calibration["threshold_m"].toDouble() - 0.494) < 0.005);
+        for (const char *stage : {"rectify", "match", "decide"})
+            QVERIFY2(o["timing_ms"].toObject().contains(QLatin1String(stage)), stage);
+
+        QVERIFY(QFile::exists(rectified + "/000000_left.png"));
+        QVERIFY(QFile::exists(rectified + "/000000_right.png"));
+        // The saved map reads back as the same statistics.
+        const Run again = run({"--headless", "--disparity", disparity, "--disparity-scale", "256"});
+        QCOMPARE(again.exitCode, 0);
+        const QJsonArray back = QJsonDocument::fromJson(again.out).object()["windows"].toArray();
+        for (int k = 0; k < 3; ++k) {
+            QCOMPARE(back[k].toObject()["valid"].toInt(), windows[k].toObject()["valid"].toInt());
+            QVERIFY(std::abs(back[k].toObject()["mean"].toDouble() - windows[k].toObject()["mean"].toDouble()) < 0.01);
+        }
+    }
+
+    void thresholdInMetres()
+    {
+        const Run r = run({"--headless", "--left", kBumblebee + "wall01_left.jpg", "--right", kBumblebee + "wall01_right.jpg",
+                           "--calibration", kBumblebee + "stereo.yaml", "--threshold", "1.0m"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject calibration = o["calibration"].toObject();
+        const double expected = calibration["focal_px"].toDouble() * calibration["baseline_m"].toDouble() / 1.0;
+        QVERIFY(std::abs(o["threshold"].toDouble() - expected) < 1e-6 * expected);
+        QVERIFY(std::abs(calibration["threshold_m"].toDouble() - 1.0) < 1e-9);
+    }
+
     void helpAndVersion()
     {
         const Run help = run({"--help"});
@@ -145,6 +193,15 @@ private slots:
         QTest::newRow("stray argument") << QStringList{"--headless", "disp.png"} << "unexpected argument 'disp.png'";
         QTest::newRow("an option given twice") << QStringList{"--headless", "--rate", "0.1", "--rate", "0.3"}
                                                << "--rate is given 2 times";
+        QTest::newRow("left without right") << QStringList{"--headless", "--left", "a.png"} << "--left needs --right";
+        QTest::newRow("two sources") << QStringList{"--headless", "--disparity", "d.png", "--left", "a.png", "--right", "b.png"}
+                                     << "give exactly one";
+        QTest::newRow("metres without a calibration") << QStringList{"--headless", "--threshold", "0.5m"}
+                                                      << "--threshold in metres needs a calibration";
+        QTest::newRow("block too small for block matching") << QStringList{"--headless", "--block-size", "3"}
+                                                            << "--block-size: 3 is too small for block matching";
+        QTest::newRow("even block") << QStringList{"--headless", "--block-size", "8"} << "--block-size: 8 is not odd";
+        QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: bm or sgbm";
         QTest::newRow("bad option without --headless needs no display")
             << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
     }
@@ -170,6 +227,39 @@ private slots:
         QTest::newRow("truncated PNG") << "truncated.png" << "truncated PNG";
         QTest::newRow("empty file") << "empty.pgm" << "the file is empty";
         QTest::newRow("a directory") << "." << "is a directory";
+    }
+
+    void badStereoInput_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("problem");
+        const QString teddy = QStringLiteral(STEREOAVOID_TEST_DATA "/middlebury-teddy/");
+        QTest::newRow("left and right of different sizes")
+            << QStringList{"--left", kBumblebee + "chair01_left.jpg", "--right", teddy + "im6.png"}
+            << "im6.png: is 450x375 but the left image";
+        QTest::newRow("missing right image") << QStringList{"--left", kBumblebee + "chair01_left.jpg", "--right", "/no/right.jpg"}
+                                             << "/no/right.jpg: no such file";
+        QTest::newRow("calibration for other images")
+            << QStringList{"--left", teddy + "im2.png", "--right", teddy + "im6.png", "--calibration", kBumblebee + "stereo.yaml"}
+            << "640x480";
+        QTest::newRow("calibration that is not one")
+            << QStringList{"--left", teddy + "im2.png", "--right", teddy + "im6.png", "--calibration", kBumblebee + "notes.txt"}
+            << "notes.txt";
+        QTest::newRow("missing calibration")
+            << QStringList{"--left", teddy + "im2.png", "--right", teddy + "im6.png", "--calibration", "/no/stereo.yaml"}
+            << "/no/stereo.yaml";
+    }
+
+    void badStereoInput()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, problem);
+        const Run r = run(QStringList{"--headless"} + arguments);
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY(r.out.isEmpty());
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.startsWith(QLatin1String("stereo-avoid: ")) && err.contains(problem), qPrintable(err));
+        QCOMPARE(err.count(QLatin1Char('\n')), 1);
     }
 
     void badInput()

@@ -1,2 +1,6 @@
 add_executable(bench_decision bench_decision.cpp)
 target_link_libraries(bench_decision PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
+
+add_executable(bench_stereo bench_stereo.cpp)
+target_link_libraries(bench_stereo PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
+target_compile_definitions(bench_stereo PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,3 +3,7 @@ stereoavoid_add_test(tst_decision SOURCES tst_decision.cpp LIBRARIES StereoAvoid
 stereoavoid_add_test(tst_disparityreader SOURCES tst_disparityreader.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_parametertable SOURCES tst_parametertable.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_framereport SOURCES tst_framereport.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_stereocalibration SOURCES tst_stereocalibration.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_calibrationreader SOURCES tst_calibrationreader.cpp LIBRARIES StereoAvoid::Core)
+target_compile_definitions(tst_stereocalibration PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(tst_calibrationreader PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")

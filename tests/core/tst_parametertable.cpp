@@ -34,7 +34,7 @@ private slots:
         QCOMPARE(s.decision.threshold, 120.0);
         QCOMPARE(s.decision.rate, 0.2);
         QVERIFY(s.decision.invalid == InvalidPolicy::Zero);
-        QCOMPARE(s.searchRange.maxDisparity(), 255);
+        QCOMPARE(s.matcher.range.maxDisparity(), 255);
         QCOMPARE(s.decisionParameters().maxDisparity, 255.0);
         QCOMPARE(findParameter("band")->format(findParameter("band")->read(s)), std::string("0,1"));
     }
@@ -96,7 +96,7 @@ private slots:
         QVERIFY(!result);
         QVERIFY2(QString::fromStdString(result.error()).contains(message), result.error().c_str());
         QVERIFY(s.decision == before.decision); // nothing changes on error
-        QVERIFY(s.searchRange == before.searchRange);
+        QVERIFY(s.matcher == before.matcher);
         QCOMPARE(s.disparityEncoding.scale, before.disparityEncoding.scale);
     }
 

@@ -19,7 +19,7 @@ private slots:
         const auto sample = BundledSample::disparityMap();
         QVERIFY(sample);
         MainWindow window{Settings{}};
-        window.setDisparity(*sample, BundledSample::kName);
+        window.setDisparity(*sample, BundledSample::kDisparityName);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
 

@@ -1,0 +1,190 @@
+// The stereo module on real data: speed of rectify + match beside a bare cv::StereoBM::compute on
+// the same frames, bad-pixel rates against ground truth, and the Bumblebee2 scenes from raw
+// images to decisions. Prints figures and ratios; asserts nothing.
+#include "core/CalibrationReader.h"
+#include "core/Decision.h"
+#include "core/DisparityReader.h"
+#include "core/DisparityScore.h"
+#include "core/ImagePairReader.h"
+#include "core/StereoProcessor.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+using namespace stereoavoid;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+double median(std::vector<double> v)
+{
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// The same camera at another resolution: intrinsics scale with the image.
+StereoCalibration scaled(const StereoCalibration &c, ImageSize size)
+{
+    StereoCalibration s = c;
+    const double fx = double(size.width) / c.imageSize.width, fy = double(size.height) / c.imageSize.height;
+    for (Eigen::Matrix3d *k : {&s.K1, &s.K2}) {
+        k->row(0) *= fx;
+        k->row(1) *= fy;
+    }
+    s.imageSize = size;
+    s.computeRectification();
+    return s;
+}
+
+void speed(const std::string &root)
+{
+    const std::string pairs = root + "/resources/samples/bumblebee2/";
+    auto calibration = readCalibration(pairs + "stereo.yaml");
+    if (!calibration) {
+        std::printf("speed: %s\n", calibration.error().c_str());
+        return;
+    }
+    std::vector<ImagePair> frames;
+    for (const char *name : {"chair01", "garden01", "lantern01", "stones01", "wall01"}) {
+        auto pair = readImagePair(pairs + name + "_left.jpg", pairs + name + "_right.jpg");
+        if (pair)
+            frames.push_back(std::move(*pair));
+    }
+    std::printf("\nspeed: 5 raw Bumblebee2 pairs, 256 disparities, block 15, median ms per frame over 80 frames\n");
+    std::printf("%-10s %9s %9s %9s %12s %9s\n", "size", "rectify", "match", "module", "bare BM", "overhead");
+    for (const ImageSize size : {ImageSize{640, 480}, ImageSize{1024, 768}}) {
+        std::vector<ImagePair> sized;
+        for (const ImagePair &f : frames) {
+            ImagePair s;
+            cv::resize(f.left, s.left, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
+            cv::resize(f.right, s.right, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
+            sized.push_back(std::move(s));
+        }
+        StereoProcessor processor;
+        processor.setCalibration(scaled(*calibration, size));
+        // Bare OpenCV with the same parameters, on the module's own rectified grey frames; the two
+        // run alternately on each frame so that load on the machine falls on both alike.
+        const MatcherParameters &p = processor.matcherParameters();
+        auto bm = cv::StereoBM::create(p.range.numDisparities, p.blockSize);
+        bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
+        bm->setPreFilterCap(p.preFilterCap);
+        bm->setTextureThreshold(p.textureThreshold);
+        bm->setUniquenessRatio(p.uniquenessRatio);
+        bm->setSpeckleWindowSize(p.speckleWindowSize);
+        bm->setSpeckleRange(p.speckleRange);
+        bm->setDisp12MaxDiff(p.disp12MaxDiff);
+        std::vector<double> rectify, match, module, bare;
+        cv::Mat out;
+        for (int i = 0; i < 80; ++i) {
+            const ImagePair &f = sized[static_cast<std::size_t>(i) % sized.size()];
+            auto start = Clock::now();
+            auto frame = processor.process(f.left, f.right);
+            module.push_back(ms(start));
+            rectify.push_back(frame->rectifyMs);
+            match.push_back(frame->matchMs);
+            const cv::Mat l = frame->rectifiedLeft.clone(), r = frame->rectifiedRight.clone();
+            start = Clock::now();
+            bm->compute(l, r, out);
+            bare.push_back(ms(start));
+        }
+        const double total = median(module), reference = median(bare);
+        std::printf("%4dx%-5d %9.2f %9.2f %9.2f %12.2f %8.1f%%\n", size.width, size.height, median(rectify),
+                    median(match), total, reference, 100.0 * (total - reference) / reference);
+    }
+}
+
+MatcherParameters openCvSample(MatcherKind kind, int numDisparities)
+{
+    MatcherParameters p = MatcherParameters::defaultsFor(kind);
+    p.range.numDisparities = numDisparities;
+    p.blockSize = kind == MatcherKind::BlockMatching ? 9 : 3;
+    return p;
+}
+
+void accuracy(const std::string &root, const std::string &shared)
+{
+    struct Scene {
+        const char *name;
+        std::string left, right, truth;
+        double divisor;
+        int numDisparities;
+    };
+    const std::string t = root + "/tests/data/", s = root + "/resources/samples/";
+    std::vector<Scene> scenes{
+        {"tsukuba", t + "middlebury-tsukuba/im3.png", t + "middlebury-tsukuba/im4.png",
+         t + "middlebury-tsukuba/truedisp.row3.col3.pgm", 16, 16},
+        {"venus", t + "middlebury-venus/im2.png", t + "middlebury-venus/im6.png", t + "middlebury-venus/disp2.pgm", 8, 32},
+        {"teddy", s + "middlebury-teddy/im2.png", s + "middlebury-teddy/im6.png", s + "middlebury-teddy/disp2.png", 4, 64},
+    };
+    const std::string kitti = shared + "/kitti/stereo2012_training_000070/";
+    if (std::filesystem::exists(kitti))
+        scenes.push_back({"kitti-70", kitti + "image_0/000070_10.png", kitti + "image_1/000070_10.png",
+                          kitti + "disp_noc/000070_10.png", 256, 192});
+    else
+        std::printf("(KITTI not found at %s: skipped)\n", kitti.c_str());
+
+    std::printf("\naccuracy: bad-pixel rate (|d - gt| > 1 px or no estimate; 10 px border out)\n");
+    std::printf("%-9s %-5s %10s %14s %10s %9s\n", "scene", "match", "defaults", "OpenCV sample", "missing", "rms px");
+    for (const Scene &scene : scenes) {
+        const auto pair = readImagePair(scene.left, scene.right);
+        const auto truth = readDisparityMap(scene.truth, DisparityEncoding{scene.divisor, 0.0});
+        if (!pair || !truth)
+            continue;
+        for (MatcherKind kind : {MatcherKind::BlockMatching, MatcherKind::SemiGlobal}) {
+            MatcherParameters ours = MatcherParameters::defaultsFor(kind);
+            ours.range.numDisparities = scene.numDisparities;
+            StereoMatcher a(ours), b(openCvSample(kind, scene.numDisparities));
+            const DisparityScore sa = scoreDisparity(*a.compute(pair->left, pair->right), *truth);
+            const DisparityScore sb = scoreDisparity(*b.compute(pair->left, pair->right), *truth);
+            std::printf("%-9s %-5s %10.4f %14.4f %10.4f %9.2f\n", scene.name, kind == MatcherKind::BlockMatching ? "bm" : "sgbm",
+                        sa.badRate(), sb.badRate(), sa.missingRate(), sa.rmsError);
+        }
+    }
+}
+
+void bumblebeeScenes(const std::string &root)
+{
+    const std::string pairs = root + "/resources/samples/bumblebee2/";
+    auto calibration = readCalibration(pairs + "stereo.yaml");
+    if (!calibration)
+        return;
+    std::printf("\nBumblebee2 scenes, raw -> rectified -> matched (256 disparities) -> decided (T 120, r 0.2, zero)\n");
+    std::printf("%-10s %-5s %8s %8s %8s %8s %-10s %-10s %-10s\n", "scene", "match", "valid", "left", "center", "right", "mean",
+                "threshold", "multi");
+    for (MatcherKind kind : {MatcherKind::BlockMatching, MatcherKind::SemiGlobal}) {
+        StereoProcessor processor;
+        processor.setCalibration(*calibration);
+        (void)processor.setMatcherParameters(MatcherParameters::defaultsFor(kind));
+        for (const char *name : {"chair01", "garden01", "lantern01", "stones01", "wall01"}) {
+            auto pair = readImagePair(pairs + name + "_left.jpg", pairs + name + "_right.jpg");
+            auto frame = processor.process(pair->left, pair->right);
+            const FrameDecision d = evaluate(frame->disparity, DecisionParameters{});
+            const auto validOf = [&](int k) { return double(d.stats.windows[k].valid) / double(d.stats.windows[k].pixels); };
+            const double all = double(cv::countNonZero(frame->disparity.validMask())) / double(frame->disparity.pixels.total());
+            std::printf("%-10s %-5s %7.1f%% %7.1f%% %7.1f%% %7.1f%% %-10s %-10s %-10s\n", name,
+                        kind == MatcherKind::BlockMatching ? "bm" : "sgbm", 100 * all, 100 * validOf(0), 100 * validOf(1),
+                        100 * validOf(2), toString(d.decisions.mean).data(), toString(d.decisions.threshold).data(),
+                        toString(d.decisions.multi).data());
+        }
+    }
+}
+
+} // namespace
+
+int main()
+{
+    const std::string root = STEREOAVOID_SOURCE_DIR;
+    const std::string shared = root + "/../shared/data";
+    accuracy(root, shared);
+    bumblebeeScenes(root);
+    speed(root);
+    return 0;
+}
