@@ -2,3 +2,4 @@ stereoavoid_add_test(tst_stereomatcher SOURCES tst_stereomatcher.cpp LIBRARIES S
 target_compile_definitions(tst_stereomatcher PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_rectifier SOURCES tst_rectifier.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_rectifier PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+stereoavoid_add_test(tst_stereoprocessor SOURCES tst_stereoprocessor.cpp LIBRARIES StereoAvoid::Core)
