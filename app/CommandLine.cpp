@@ -43,6 +43,25 @@ CommandLine::CommandLine()
                         QStringLiteral("Decide on a given disparity map (8- or 16-bit PNG/PGM, float PFM) "
                                        "instead of capturing."),
                         QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("source"),
+                        QStringLiteral("Where pairs come from: sample (the bundled Bumblebee2 scenes, the default), "
+                                       "dc1394[:GUID] (a Bumblebee2 on IEEE-1394), v4l2:N (a side-by-side USB stereo "
+                                       "camera), video:FILE (side-by-side video), dir:PATH (a folder of pairs), "
+                                       "replay:DIR (a recording)."),
+                        QStringLiteral("SPEC")});
+    m_parser.addOption({QStringLiteral("frames"), QStringLiteral("Stop after N frames."), QStringLiteral("N")});
+    m_parser.addOption({QStringLiteral("loop"), QStringLiteral("Start a folder, video or recording again at its end.")});
+    m_parser.addOption({QStringLiteral("fps"),
+                        QStringLiteral("Playback rate of folders, videos and recordings in frames per second (0: as "
+                                       "fast as they can be processed). Default: a recording's own pace, a video's "
+                                       "frame rate, 2 for the sample, as fast as possible for folders."),
+                        QStringLiteral("X")});
+    m_parser.addOption({QStringLiteral("swap-left-right"),
+                        QStringLiteral("The camera's halves the other way round (dc1394).")});
+    m_parser.addOption({QStringLiteral("record"),
+                        QStringLiteral("Record the raw pairs losslessly into DIR as a session that --source "
+                                       "replay:DIR plays back."),
+                        QStringLiteral("DIR")});
     m_parser.addOption({QStringLiteral("left"), QStringLiteral("Left (reference) image of a stereo pair."),
                         QStringLiteral("FILE")});
     m_parser.addOption({QStringLiteral("right"), QStringLiteral("Right image of a stereo pair."), QStringLiteral("FILE")});
@@ -149,22 +168,47 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     m_options.calibrationFile = optionalValue("calibration");
     m_options.saveDisparity = m_parser.value(QStringLiteral("save-disparity"));
     m_options.saveRectifiedDir = m_parser.value(QStringLiteral("save-rectified"));
+    m_options.sourceSpec = optionalValue("source");
+    m_options.recordDir = m_parser.value(QStringLiteral("record"));
+    m_options.loop = m_parser.isSet(QStringLiteral("loop"));
+    m_options.swapLeftRight = m_parser.isSet(QStringLiteral("swap-left-right"));
+    if (m_parser.isSet(QStringLiteral("frames"))) {
+        bool ok = false;
+        m_options.frames = m_parser.value(QStringLiteral("frames")).toLongLong(&ok);
+        if (!ok || m_options.frames < 1) {
+            m_error = QStringLiteral("--frames: '%1' is not a whole number of frames; allowed: 1 or more")
+                          .arg(m_parser.value(QStringLiteral("frames")));
+            return Outcome::BadUsage;
+        }
+    }
+    if (m_parser.isSet(QStringLiteral("fps"))) {
+        bool ok = false;
+        m_options.framesPerSecond = m_parser.value(QStringLiteral("fps")).toDouble(&ok);
+        if (!ok || !(m_options.framesPerSecond >= 0.0) || m_options.framesPerSecond > 1000.0) {
+            m_error = QStringLiteral("--fps: '%1' is out of range; allowed: a number from 0 to 1000")
+                          .arg(m_parser.value(QStringLiteral("fps")));
+            return Outcome::BadUsage;
+        }
+    }
     if (m_options.leftFile.has_value() != m_options.rightFile.has_value()) {
         m_error = m_options.leftFile ? QStringLiteral("--left needs --right: a stereo pair is two images")
                                      : QStringLiteral("--right needs --left: a stereo pair is two images");
         return Outcome::BadUsage;
     }
-    if (m_options.disparityFile && m_options.leftFile) {
-        m_error = QStringLiteral("--disparity and --left/--right are two sources; give exactly one");
+    if (int(m_options.disparityFile.has_value()) + int(m_options.leftFile.has_value())
+            + int(m_options.sourceSpec.has_value()) > 1) {
+        m_error = QStringLiteral("--source, --left/--right and --disparity are different sources; give exactly one");
         return Outcome::BadUsage;
     }
-    if (m_options.disparityFile && (m_options.calibrationFile || !m_options.saveRectifiedDir.isEmpty())) {
-        m_error = QStringLiteral("--disparity decides on a given map: --calibration and --save-rectified need "
-                                 "a stereo pair (--left/--right)");
+    if (m_options.disparityFile
+        && (m_options.calibrationFile || !m_options.saveRectifiedDir.isEmpty() || !m_options.recordDir.isEmpty())) {
+        m_error = QStringLiteral("--disparity decides on a given map: --calibration, --save-rectified and --record "
+                                 "need stereo pairs");
         return Outcome::BadUsage;
     }
-    if (m_options.thresholdMetres && !m_options.calibrationFile) {
-        m_error = QStringLiteral("--threshold in metres needs a calibration (--calibration) to become pixels");
+    if (m_options.thresholdMetres && m_options.disparityFile) {
+        m_error = QStringLiteral("--threshold in metres needs a calibration to become pixels; a map given with "
+                                 "--disparity has none");
         return Outcome::BadUsage;
     }
 

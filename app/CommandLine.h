@@ -19,6 +19,12 @@ struct RunOptions {
     std::optional<QString> leftFile;      // --left / --right: a stereo pair
     std::optional<QString> rightFile;
     std::optional<QString> calibrationFile;
+    std::optional<QString> sourceSpec;     // --source SPEC
+    long long frames = -1;                 // --frames N; < 0: all
+    QString recordDir;
+    bool loop = false;
+    double framesPerSecond = -1.0;         // --fps; < 0: the source's own pace
+    bool swapLeftRight = false;
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
     QString saveDisparity;
     QString saveRectifiedDir;

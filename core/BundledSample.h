@@ -8,12 +8,16 @@
 
 namespace stereoavoid {
 
-// The sample compiled into the program, so that it runs on a fresh machine with no data at all:
-// the Middlebury Teddy ground-truth disparity map (stored value / 4 = pixels).
+// Samples compiled into the program, so that it runs on a fresh machine with no data at all.
 struct BundledSample {
-    static constexpr const char *kName = "sample:middlebury-teddy/disp2.png";
-    static DisparityEncoding encoding() { return DisparityEncoding{4.0, 0.0}; }
+    // The Middlebury Teddy ground-truth disparity map (stored value / 4 = pixels).
+    static constexpr const char *kDisparityName = "sample:middlebury-teddy/disp2.png";
+    static DisparityEncoding disparityEncoding() { return DisparityEncoding{4.0, 0.0}; }
     static std::expected<DisparityMap, std::string> disparityMap();
+
+    // The five raw Bumblebee2 scene pairs and their calibration (stereo.yaml), unpacked into a
+    // folder that lives as long as the program. The scenes are NAME_left.jpg / NAME_right.jpg.
+    static std::expected<std::string, std::string> bumblebeeFolder();
 };
 
 } // namespace stereoavoid

@@ -17,6 +17,7 @@ add_library(stereoavoid_core STATIC
     StereoMatcher.h StereoMatcher.cpp
     Rectifier.h Rectifier.cpp
     StereoProcessor.h StereoProcessor.cpp
+    FrameAnalyzer.h FrameAnalyzer.cpp
     ImagePairReader.h ImagePairReader.cpp
     SettingsJson.h SettingsJson.cpp
     ParameterTable.h ParameterTable.cpp
@@ -32,6 +33,9 @@ add_library(stereoavoid_core STATIC
     capture/SideBySideVideoSource.h capture/SideBySideVideoSource.cpp
     capture/SessionRecorder.h capture/SessionRecorder.cpp
     capture/ReplaySource.h capture/ReplaySource.cpp
+    capture/SourceFactory.h capture/SourceFactory.cpp
+    pipeline/LatestSlot.h
+    pipeline/Pipeline.h pipeline/Pipeline.cpp
     capture/Dc1394Bus.h
     capture/LibDc1394Bus.h capture/LibDc1394Bus.cpp
     capture/BumblebeeImage.h capture/BumblebeeImage.cpp

@@ -2,6 +2,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -95,13 +96,88 @@ private slots:
 
     void bundledSampleWithoutSource()
     {
-        const Run r = run({"--headless", "--method", "mean", "--invalid", "exclude"});
+        // No source: the bundled Bumblebee2 scenes, looping, with their calibration.
+        const Run r = run({"--headless", "--frames", "7", "--fps", "0", "--method", "mean", "--invalid", "exclude"});
         QCOMPARE(r.exitCode, 0);
-        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-        QVERIFY(o["source"].toString().startsWith(QLatin1String("sample:")));
-        QCOMPARE(o["width"].toInt(), 450);
-        QCOMPARE(o["invalid"].toString(), QStringLiteral("exclude"));
-        QCOMPARE(o["decision"].toString(), o["decisions"].toObject()["mean"].toString());
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 7);
+        for (int i = 0; i < lines.size(); ++i) {
+            const QJsonObject o = QJsonDocument::fromJson(lines[i]).object();
+            QCOMPARE(o["frame"].toInt(), i);
+            QCOMPARE(o["width"].toInt(), 640);
+            QCOMPARE(o["invalid"].toString(), QStringLiteral("exclude"));
+            QVERIFY(o.contains("calibration"));
+            QCOMPARE(o["decision"].toString(), o["decisions"].toObject()["mean"].toString());
+        }
+        // The sixth frame is the first scene again.
+        QCOMPARE(QJsonDocument::fromJson(lines[5]).object()["source"].toString(),
+                 QJsonDocument::fromJson(lines[0]).object()["source"].toString());
+    }
+
+    void everySourceKind_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<int>("frames");
+        QTest::newRow("sample") << QStringList{"--source", "sample", "--frames", "2", "--fps", "0"} << 2;
+        QTest::newRow("a pair") << QStringList{"--left", kBumblebee + "wall01_left.jpg", "--right", kBumblebee + "wall01_right.jpg"} << 1;
+        QTest::newRow("a folder") << QStringList{"--source", "dir:" + kBumblebee, "--calibration", kBumblebee + "stereo.yaml"} << 5;
+        QTest::newRow("a folder, looped") << QStringList{"--source", "dir:" + kBumblebee, "--loop", "--frames", "6"} << 6;
+    }
+
+    void everySourceKind()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(int, frames);
+        const Run r = run(QStringList{"--headless"} + arguments);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), frames);
+        for (const QByteArray &line : lines)
+            QVERIFY(QJsonDocument::fromJson(line).object().contains("decisions"));
+    }
+
+    void recordAndReplay()
+    {
+        const QString session = m_dir.filePath(QStringLiteral("session-a"));
+        const Run recorded = run({"--headless", "--source", "sample", "--fps", "0", "--frames", "3", "--record", session});
+        QVERIFY2(recorded.exitCode == 0, recorded.err.constData());
+        const Run replayed = run({"--headless", "--source", "replay:" + session, "--fps", "0"});
+        QVERIFY2(replayed.exitCode == 0, replayed.err.constData());
+        const QList<QByteArray> a = recorded.out.trimmed().split('\n'), b = replayed.out.trimmed().split('\n');
+        QCOMPARE(b.size(), 3);
+        for (int i = 0; i < 3; ++i) {
+            // Lossless: the same pixels give the same statistics; the calibration came along.
+            const QJsonObject x = QJsonDocument::fromJson(a[i]).object(), y = QJsonDocument::fromJson(b[i]).object();
+            QCOMPARE(y["windows"], x["windows"]);
+            QCOMPARE(y["calibration"], x["calibration"]);
+        }
+    }
+
+    void aKilledRecordingReplaysEveryCompletedFrame()
+    {
+        const QString session = m_dir.filePath(QStringLiteral("session-killed"));
+        QProcess process;
+        process.start(QStringLiteral(STEREOAVOID_EXECUTABLE),
+                      {"--headless", "--source", "sample", "--fps", "10", "--record", session});
+        QVERIFY(process.waitForStarted());
+        // Wait for a few frames, then SIGKILL: no chance to clean up.
+        QTRY_VERIFY_WITH_TIMEOUT(QDir(session + "/frames").entryList(QDir::Files).size() >= 8, 20000);
+        process.kill();
+        process.waitForFinished();
+
+        const int pngs = int(QDir(session + "/frames").entryList({"*.png"}, QDir::Files).size());
+        const Run replayed = run({"--headless", "--source", "replay:" + session, "--fps", "0"});
+        QVERIFY2(replayed.exitCode == 0, replayed.err.constData());
+        const int frames = int(replayed.out.trimmed().split('\n').size());
+        // Every frame with both images on disk is replayed; at most the one being written is lost.
+        QVERIFY2(frames >= pngs / 2 - 1 && frames >= 3, qPrintable(QStringLiteral("%1 frames, %2 images").arg(frames).arg(pngs)));
+    }
+
+    void noCameraOnTheBus()
+    {
+        const Run r = run({"--headless", "--source", "dc1394"});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(QString::fromUtf8(r.err).contains(QLatin1String("no camera found")), r.err.constData());
     }
 
     void band()
@@ -188,7 +264,7 @@ private slots:
                                                 << "allowed: zero, exclude or obstacle";
         QTest::newRow("band upside down") << QStringList{"--headless", "--band", "0.9,0.1"} << "--band: 0.9,0.1 is out of range";
         QTest::newRow("band with no whole row") << QStringList{"--headless", "--band", "0.5,0.501"}
-                                                << "--band: 0.5,0.501 selects no whole row of the 375-row map";
+                                                << "--band: 0.5,0.501 selects no whole row of the 480-row map";
         QTest::newRow("option without its value") << QStringList{"--headless", "--threshold"} << "Missing value after '--threshold'";
         QTest::newRow("stray argument") << QStringList{"--headless", "disp.png"} << "unexpected argument 'disp.png'";
         QTest::newRow("an option given twice") << QStringList{"--headless", "--rate", "0.1", "--rate", "0.3"}
@@ -196,12 +272,16 @@ private slots:
         QTest::newRow("left without right") << QStringList{"--headless", "--left", "a.png"} << "--left needs --right";
         QTest::newRow("two sources") << QStringList{"--headless", "--disparity", "d.png", "--left", "a.png", "--right", "b.png"}
                                      << "give exactly one";
-        QTest::newRow("metres without a calibration") << QStringList{"--headless", "--threshold", "0.5m"}
-                                                      << "--threshold in metres needs a calibration";
+        QTest::newRow("metres without a calibration")
+            << QStringList{"--headless", "--source", "dir:" + kBumblebee, "--threshold", "0.5m"}
+            << "--threshold in metres needs a calibration";
         QTest::newRow("block too small for block matching") << QStringList{"--headless", "--block-size", "3"}
                                                             << "--block-size: 3 is too small for block matching";
         QTest::newRow("even block") << QStringList{"--headless", "--block-size", "8"} << "--block-size: 8 is not odd";
         QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: bm or sgbm";
+        QTest::newRow("unknown source") << QStringList{"--headless", "--source", "webcam"} << "is not a source; allowed";
+        QTest::newRow("zero frames") << QStringList{"--headless", "--frames", "0"} << "--frames: '0'";
+        QTest::newRow("negative fps") << QStringList{"--headless", "--fps", "-2"} << "--fps: '-2' is out of range";
         QTest::newRow("bad option without --headless needs no display")
             << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
     }

@@ -7,3 +7,4 @@ stereoavoid_add_test(tst_stereocalibration SOURCES tst_stereocalibration.cpp LIB
 stereoavoid_add_test(tst_calibrationreader SOURCES tst_calibrationreader.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_stereocalibration PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_definitions(tst_calibrationreader PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+stereoavoid_add_test(tst_settingsjson SOURCES tst_settingsjson.cpp LIBRARIES StereoAvoid::Core)

@@ -1,0 +1,76 @@
+#pragma once
+
+#include "core/capture/FrameSource.h"
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace stereoavoid {
+
+class Dc1394Bus;
+
+enum class Bumblebee2Coding {
+    Colour, // Format7 RAW16: two Bayer mosaics, demosaiced to BGR
+    Mono,   // Format7 MONO16: two grey images
+};
+
+struct Bumblebee2Options {
+    std::optional<std::uint64_t> guid; // none: the only Bumblebee2 on the bus
+    bool swapLeftRight = false;        // on top of the camera's documented order (right first)
+    Bumblebee2Coding coding = Bumblebee2Coding::Colour;
+    double frameRate = 0.0; // frames per second; 0: as fast as ISO 400 carries the full frame
+    std::shared_ptr<Dc1394Bus> bus; // none: the real bus (LibDc1394Bus)
+    std::string calibrationFolder;  // where the factory .cal text is saved; empty: not saved
+
+    // Reconnection: after this many timeouts or errors in a row the camera is closed and
+    // opened again, waiting initialBackoff, doubled each failed attempt up to maxBackoff.
+    int maxConsecutiveFailures = 3;
+    std::chrono::milliseconds initialBackoff{500};
+    std::chrono::milliseconds maxBackoff{8000};
+    int maxReconnectAttempts = 0; // 0: keep trying
+    std::uint32_t dmaBuffers = 4;
+};
+
+// The Point Grey Bumblebee2 over IEEE-1394 (libdc1394 v2): Format7 mode 3, 16-bit interleaved
+// stereo at ISO 400, POLL dequeue so that close() always ends a wait, the factory calibration
+// read from the camera's memory, and reconnection after an unplug.
+class Bumblebee2Camera final : public FrameSource
+{
+public:
+    explicit Bumblebee2Camera(Bumblebee2Options options = {});
+    ~Bumblebee2Camera() override;
+    Bumblebee2Camera(const Bumblebee2Camera &) = delete;
+    Bumblebee2Camera &operator=(const Bumblebee2Camera &) = delete;
+
+    // libdc1394 is a hard dependency on Debian: the driver is always built.
+    static bool available() { return true; }
+    // "00b09d0100a1b2c3", "0x00b09d0100a1b2c3": the GUID part of `dc1394:GUID`.
+    static std::optional<std::uint64_t> parseGuid(std::string_view text);
+    static std::string formatGuid(std::uint64_t guid);
+
+    // A live camera paces itself: framePeriod() stays 0, so nobody sleeps between grabs.
+    std::string description() const override;
+
+    // The Triclops .cal text stored in the camera, read on the first successful open; empty
+    // when the camera holds none or it could not be read.
+    std::string factoryCalibration() const;
+    // Where that text was saved, empty when no folder was given or saving failed.
+    std::string factoryCalibrationPath() const;
+    // The opened camera's GUID, 0 before the first open.
+    std::uint64_t guid() const;
+
+protected:
+    std::expected<void, std::string> openDevice() override;
+    std::expected<CapturedPair, GrabError> grabFrame(std::chrono::milliseconds timeout) override;
+    void closeDevice() override;
+
+private:
+    class Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace stereoavoid

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <expected>
+#include <functional>
+#include <mutex>
+#include <string>
+
+namespace stereoavoid {
+
+// One stereo pair as a source delivers it, before rectification.
+struct CapturedPair {
+    cv::Mat left;  // 8-bit grey or BGR
+    cv::Mat right;
+    long long sequence = 0;      // stamped by FrameSource::grab, from 0, increasing
+    // Capture time in microseconds since the Unix epoch (system clock): the device's own stamp
+    // where it has one, else the moment grab() received the frame.
+    std::int64_t timestampUs = 0;
+    std::string origin;           // where it came from: file names, a camera GUID
+};
+
+// What a source is doing, for whoever shows it to the operator.
+enum class SourceState { Closed, Searching, Streaming, Reconnecting, Failed };
+
+struct SourceStatus {
+    SourceState state = SourceState::Closed;
+    std::string message; // why, for Failed and Reconnecting
+};
+
+std::string_view toString(SourceState state);
+
+struct GrabError {
+    enum class Kind { Timeout, EndOfStream, Failed };
+    Kind kind = Kind::Failed;
+    std::string message;
+};
+
+// A source of stereo pairs: a camera, files, a video, a recording. Errors come back as values.
+// grab() is not virtual: it stamps sequence numbers and the capture time, then asks the
+// source's own hook for the pixels.
+class FrameSource
+{
+public:
+    using StatusListener = std::function<void(const SourceStatus &)>;
+
+    virtual ~FrameSource() = default;
+
+    std::expected<void, std::string> open();
+    std::expected<CapturedPair, GrabError> grab(std::chrono::milliseconds timeout);
+    // May be called from another thread while grab() waits: the wait ends promptly.
+    void close();
+
+    virtual std::string description() const = 0;
+    // A source that is paced (a video, a folder at a playback rate) says how long one frame lasts.
+    virtual std::chrono::microseconds framePeriod() const { return std::chrono::microseconds(0); }
+    // A calibration that comes with the frames (the bundled sample, a recording), if any.
+    virtual std::string calibrationFile() const { return {}; }
+
+    void setStatusListener(StatusListener listener);
+    SourceStatus status() const;
+    bool isOpen() const { return m_open.load(); }
+
+protected:
+    virtual std::expected<void, std::string> openDevice() = 0;
+    // Fills left, right, origin and, where the device has a clock, timestampUs.
+    virtual std::expected<CapturedPair, GrabError> grabFrame(std::chrono::milliseconds timeout) = 0;
+    // Must make a grabFrame() that is waiting in another thread return.
+    virtual void closeDevice() = 0;
+
+    void reportStatus(SourceState state, std::string message = {});
+
+private:
+    std::atomic<bool> m_open{false};
+    long long m_nextSequence = 0;
+    mutable std::mutex m_statusMutex;
+    SourceStatus m_status;
+    StatusListener m_listener;
+};
+
+} // namespace stereoavoid

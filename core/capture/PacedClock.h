@@ -1,0 +1,30 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+namespace stereoavoid {
+
+// Paces a source to a frame period; the wait ends at once when cancelled from another thread.
+class PacedClock
+{
+public:
+    void setPeriod(std::chrono::microseconds period) { m_period = period; }
+    std::chrono::microseconds period() const { return m_period; }
+    void restart();
+    // Waits for the next frame's time, one period after the last. False when cancelled.
+    bool waitForNextFrame() { return waitAfter(m_period); }
+    // Waits until `gap` after the last frame's time (the first frame goes at once).
+    bool waitAfter(std::chrono::microseconds gap);
+    void cancel();
+
+private:
+    std::chrono::microseconds m_period{0};
+    std::chrono::steady_clock::time_point m_next{};
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    bool m_cancelled = false;
+};
+
+} // namespace stereoavoid
