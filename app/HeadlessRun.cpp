@@ -8,11 +8,12 @@
 #include "core/FrameAnalyzer.h"
 #include "core/FrameReport.h"
 #include "core/ParameterTable.h"
-#include "core/capture/SessionRecorder.h"
+#include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
 
 #include <QDir>
-#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 
@@ -57,8 +58,7 @@ QString numberedPath(const QString &path, long long frame, bool sequence)
                                    .arg(info.suffix().isEmpty() ? QStringLiteral("png") : info.suffix()));
 }
 
-std::optional<Failure> saveOutputs(const RunOptions &options, const FrameResult &result, const cv::Mat &right,
-                                   bool sequence)
+std::optional<Failure> saveOutputs(const RunOptions &options, const FrameResult &result, bool sequence)
 {
     const long long frame = result.report.frame;
     if (!options.saveDisparity.isEmpty()) {
@@ -70,7 +70,7 @@ std::optional<Failure> saveOutputs(const RunOptions &options, const FrameResult 
         if (!QDir().mkpath(options.saveRectifiedDir))
             return Failure{ExitBadInput, options.saveRectifiedDir + QStringLiteral(": cannot create the folder")};
         const QString stem = QDir(options.saveRectifiedDir).filePath(QStringLiteral("%1").arg(frame, 6, 10, QLatin1Char('0')));
-        for (const auto &[suffix, image] : {std::pair{"_left.png", &result.reference}, std::pair{"_right.png", &right}}) {
+        for (const auto &[suffix, image] : {std::pair{"_left.png", &result.reference}, std::pair{"_right.png", &result.rectifiedRight}}) {
             const std::string path = (stem + QLatin1String(suffix)).toStdString();
             if (!cv::imwrite(path, *image))
                 return badInput(path + ": cannot be written");
@@ -96,7 +96,7 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
     result.disparity = std::move(loaded->map);
     result.report.source = loaded->source;
     result = FrameAnalyzer().decideAgain(result, parameters);
-    if (auto failed = saveOutputs(options, result, cv::Mat(), false))
+    if (auto failed = saveOutputs(options, result, false))
         return fail(*failed);
     printReport(result.report, out);
     return ExitDone;
@@ -131,60 +131,82 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
         source = std::move(*opened);
     }
 
-    FrameAnalyzer analyzer;
     Settings settings = options.settings;
+    std::optional<StereoCalibration> calibration;
     const std::string calibrationFile =
         options.calibrationFile ? options.calibrationFile->toStdString() : source->calibrationFile();
     if (!calibrationFile.empty()) {
-        auto calibration = readCalibration(calibrationFile);
-        if (!calibration)
-            return fail(badInput(calibration.error()));
+        auto read = readCalibration(calibrationFile);
+        if (!read)
+            return fail(badInput(read.error()));
         if (options.thresholdMetres)
-            settings.decision.threshold = calibration->disparityAt(*options.thresholdMetres);
-        analyzer.setCalibration(std::move(*calibration));
+            settings.decision.threshold = read->disparityAt(*options.thresholdMetres);
+        calibration = std::move(*read);
     } else if (options.thresholdMetres) {
         return fail(Failure{ExitBadUsage, QStringLiteral("--threshold in metres needs a calibration (--calibration) "
                                                          "to become pixels")});
     }
-    if (auto applied = analyzer.setSettings(settings); !applied)
-        return fail(Failure{ExitBadUsage, QString::fromStdString(applied.error())});
 
-    SessionRecorder recorder;
+    // The same threaded pipeline as the operator window; over files every frame is reported,
+    // from a camera the newest.
+    Pipeline pipeline;
+    pipeline.setDelivery(source->isLive() ? Pipeline::Delivery::LatestWins : Pipeline::Delivery::EveryFrame);
+    if (auto applied = pipeline.setSettings(settings); !applied)
+        return fail(Failure{ExitBadUsage, QString::fromStdString(applied.error())});
+    pipeline.setCalibration(calibration);
+    pipeline.setFrameLimit(options.frames);
+    const bool live = source->isLive();
+    pipeline.setSource(std::move(source));
     if (!options.recordDir.isEmpty()) {
-        if (auto started = recorder.start(options.recordDir, source->description(), settings, analyzer.calibration());
-            !started)
+        if (auto started = pipeline.startRecording(options.recordDir); !started)
             return fail(badInput(started.error()));
     }
 
     const bool sequence = options.frames != 1 && !options.hasPair();
-    for (long long done = 0; options.frames < 0 || done < options.frames;) {
-        auto pair = source->grab(std::chrono::milliseconds(2000));
-        if (!pair) {
-            if (pair.error().kind == GrabError::Kind::EndOfStream)
-                break;
-            if (pair.error().kind == GrabError::Kind::Timeout || source->status().state == SourceState::Reconnecting) {
-                err << "stereo-avoid: " << QString::fromStdString(pair.error().message) << Qt::endl;
-                continue; // a camera that stalls or reconnects: keep waiting
-            }
-            return fail(badInput(pair.error().message));
-        }
-        if (recorder.isRecording()) {
-            if (auto recorded = recorder.record(*pair); !recorded)
-                err << "stereo-avoid: " << QString::fromStdString(recorded.error()) << Qt::endl; // processing goes on
-        }
-        auto result = analyzer.analyze(*pair);
-        if (!result)
-            return fail(badInput(result.error()));
+    QEventLoop loop;
+    int exitCode = ExitDone;
+    long long done = 0;
+    bool ended = false;
+    const auto finish = [&](int code) {
+        exitCode = code;
+        pipeline.stop();
+        loop.exit(code);
+    };
+    QObject::connect(&pipeline, &Pipeline::resultReady, &loop, [&](const PipelineResult &result) {
+        if (result.decisionOnly || !pipeline.isRunning())
+            return;
         if (done == 0) {
-            if (auto bad = checkBand(result->report.parameters, result->disparity.height()))
-                return fail(*bad);
+            if (auto bad = checkBand(result.frame.report.parameters, result.frame.disparity.height()))
+                return finish(fail(*bad));
         }
-        if (auto failed = saveOutputs(options, *result, pair->right, sequence))
-            return fail(*failed);
-        printReport(result->report, out);
-        ++done;
-    }
-    return ExitDone;
+        if (auto failed = saveOutputs(options, result.frame, sequence))
+            return finish(fail(*failed));
+        printReport(result.frame.report, out);
+        if (options.frames >= 0 && ++done >= options.frames)
+            finish(ExitDone);
+    });
+    QObject::connect(&pipeline, &Pipeline::errorOccurred, &loop, [&](const QString &message) {
+        if (!pipeline.isRunning())
+            return;
+        if (live) {
+            err << "stereo-avoid: " << message << Qt::endl; // a camera that stalls or reconnects: keep going
+            return;
+        }
+        finish(fail(Failure{ExitBadInput, message}));
+    });
+    QObject::connect(&pipeline, &Pipeline::recordingStopped, &loop,
+                     [&](const QString &message) { err << "stereo-avoid: " << message << Qt::endl; });
+    QObject::connect(&pipeline, &Pipeline::sourceEnded, &loop, [&] { ended = true; });
+    QTimer idleCheck;
+    QObject::connect(&idleCheck, &QTimer::timeout, &loop, [&] {
+        if (ended && pipeline.isIdle() && pipeline.isRunning())
+            finish(ExitDone);
+    });
+    idleCheck.start(20);
+    pipeline.start();
+    loop.exec();
+    pipeline.stop();
+    return exitCode;
 }
 
 } // namespace stereoavoid

@@ -47,6 +47,7 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
 
     FrameResult result;
     result.reference = std::move(frame->rectifiedLeft);
+    result.rectifiedRight = std::move(frame->rectifiedRight);
     result.disparity = std::move(frame->disparity);
     result.captureTimestampUs = pair.timestampUs;
     result.report.frame = pair.sequence;

@@ -14,7 +14,8 @@ namespace stereoavoid {
 // Everything one processed frame gives its consumers.
 struct FrameResult {
     FrameReport report;
-    cv::Mat reference;     // the rectified left image
+    cv::Mat reference;      // the rectified left image
+    cv::Mat rectifiedRight;
     DisparityMap disparity;
     std::int64_t captureTimestampUs = 0;
 };

@@ -54,6 +54,7 @@ public:
 
     // A live camera paces itself: framePeriod() stays 0, so nobody sleeps between grabs.
     std::string description() const override;
+    bool isLive() const override { return true; }
 
     // The Triclops .cal text stored in the camera, read on the first successful open; empty
     // when the camera holds none or it could not be read.

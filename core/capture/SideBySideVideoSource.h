@@ -24,6 +24,7 @@ public:
 
     std::string description() const override { return m_description; }
     std::chrono::microseconds framePeriod() const override { return m_clock.period(); }
+    bool isLive() const override { return m_path.empty(); }
 
 protected:
     std::expected<void, std::string> openDevice() override;

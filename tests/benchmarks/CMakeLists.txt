@@ -4,3 +4,7 @@ target_link_libraries(bench_decision PRIVATE StereoAvoid::Core StereoAvoid::Warn
 add_executable(bench_stereo bench_stereo.cpp)
 target_link_libraries(bench_stereo PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
 target_compile_definitions(bench_stereo PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_pipeline bench_pipeline.cpp)
+target_link_libraries(bench_pipeline PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
+target_compile_definitions(bench_pipeline PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

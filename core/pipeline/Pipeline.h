@@ -1,0 +1,136 @@
+#pragma once
+
+#include "core/FrameAnalyzer.h"
+#include "core/Settings.h"
+#include "core/capture/FrameSource.h"
+#include "core/capture/SessionRecorder.h"
+#include "core/pipeline/LatestSlot.h"
+
+#include <QObject>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace stereoavoid {
+
+// Counters and timings that come with every result.
+struct PipelineMeasurements {
+    double grabMs = 0.0;          // waiting for and copying the frame out of the source
+    double latencyMs = 0.0;       // capture timestamp to result
+    long long processed = 0;      // frames that became results
+    long long droppedFrames = 0;  // captured, replaced by a newer one before processing
+    long long droppedResults = 0; // results replaced before the consumer took them
+};
+
+struct PipelineResult {
+    FrameResult frame;
+    PipelineMeasurements measurements;
+    bool decisionOnly = false; // re-decided on the last map after a decision parameter changed
+};
+
+// Capture on one thread, processing (rectify, match, statistics, decisions) on another, results
+// to the owner's thread as values. The latest item wins at every stage: a stage holds at most one
+// pending item and counts what it drops. Settings are complete values applied between frames;
+// a change of decision parameters alone re-decides the last map at once.
+class Pipeline : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit Pipeline(QObject *parent = nullptr);
+    ~Pipeline() override;
+
+    // Takes effect for the next frame. Errors (a bad matcher parameter) leave the old settings.
+    std::expected<void, std::string> setSettings(const Settings &settings);
+    Settings settings() const;
+    void setCalibration(std::optional<StereoCalibration> calibration);
+
+    // Replaces the source, also while running; the pipeline opens it if it is not open.
+    void setSource(std::unique_ptr<FrameSource> source);
+
+    // LatestWins (live use): stale frames and results are dropped so that what is shown is the
+    // newest. EveryFrame (offline runs over files): capture waits for processing and processing
+    // for delivery, so that every frame becomes a result.
+    enum class Delivery { LatestWins, EveryFrame };
+    void setDelivery(Delivery delivery) { m_delivery = delivery; }
+    // Capture ends (sourceEnded) after this many frames; < 0: no limit.
+    void setFrameLimit(long long frames) { m_frameLimit = frames; }
+
+    // Raw pairs, as captured, into a session folder (see SessionRecorder); a failed write stops
+    // the recording with recordingStopped(), and nothing else.
+    std::expected<void, std::string> startRecording(const QString &folder);
+    void stopRecording();
+    bool isRecording() const;
+
+    // No frame waiting, none being processed, no result undelivered.
+    bool isIdle() const;
+    bool isRunning() const { return m_running.load(); }
+    bool isPaused() const { return m_paused.load(); }
+
+public slots:
+    void start();
+    // Bounded: the source is closed first so that a grab waiting on it returns.
+    void stop();
+    void pause();
+    void resume();
+    // While paused: capture and process exactly one more frame.
+    void step();
+
+signals:
+    void resultReady(const stereoavoid::PipelineResult &result);
+    void sourceStatusChanged(const stereoavoid::SourceStatus &status);
+    void sourceEnded(const QString &message);
+    void errorOccurred(const QString &message);
+    void recordingStopped(const QString &message);
+
+private:
+    struct Job {
+        CapturedPair pair;
+        double grabMs = 0.0;
+    };
+
+    void captureLoop(std::stop_token stop);
+    void processLoop(std::stop_token stop);
+    void stopCapture();
+    void startCapture();
+    void publish(PipelineResult result);
+    void deliver();
+
+    mutable std::mutex m_mutex; // guards the fields below it that are shared across threads
+    Settings m_settings;
+    std::optional<StereoCalibration> m_calibration;
+    bool m_settingsChanged = false;
+    bool m_decisionChanged = false;
+    bool m_calibrationChanged = false;
+    std::optional<FrameResult> m_lastFrame; // for decision-only changes
+    std::optional<Job> m_lastJob;           // for matcher changes while paused
+
+    std::shared_ptr<FrameSource> m_source;
+    LatestSlot<Job> m_frames;
+    LatestSlot<PipelineResult> m_results;
+    std::atomic<bool> m_deliveryPending{false};
+
+    std::atomic<Delivery> m_delivery{Delivery::LatestWins};
+    std::atomic<long long> m_frameLimit{-1};
+    std::atomic<bool> m_running{false};
+    std::atomic<bool> m_paused{false};
+    std::atomic<int> m_stepsRequested{0};
+    std::mutex m_pauseMutex;
+    std::condition_variable m_pauseChanged;
+
+    std::atomic<long long> m_processed{0};
+    std::atomic<int> m_inFlight{0}; // frames put and not yet turned into a result or an error
+    mutable std::mutex m_recorderMutex;
+    SessionRecorder m_recorder;
+    std::jthread m_captureThread;
+    std::jthread m_processThread;
+};
+
+} // namespace stereoavoid
+
+Q_DECLARE_METATYPE(stereoavoid::PipelineResult)
+Q_DECLARE_METATYPE(stereoavoid::SourceStatus)

@@ -1,0 +1,2 @@
+stereoavoid_add_test(tst_pipeline SOURCES tst_pipeline.cpp LIBRARIES StereoAvoid::Core)
+set_tests_properties(tst_pipeline PROPERTIES LABELS "pipeline")
