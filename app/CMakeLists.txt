@@ -1,7 +1,6 @@
 # stereo-avoid: a thin main over the core and ui libraries.
 add_library(stereoavoid_app STATIC
     CommandLine.h CommandLine.cpp
-    DisparitySource.h DisparitySource.cpp
     ExitCode.h
     HeadlessRun.h HeadlessRun.cpp
 )
@@ -9,6 +8,15 @@ target_link_libraries(stereoavoid_app
     PUBLIC StereoAvoid::Core
     PRIVATE StereoAvoid::Warnings)
 
+# The parts of the program that open windows.
+add_library(stereoavoid_app_gui STATIC
+    GuiStart.h GuiStart.cpp
+    ScreenshotRun.h ScreenshotRun.cpp
+)
+target_link_libraries(stereoavoid_app_gui
+    PUBLIC stereoavoid_app StereoAvoid::Ui
+    PRIVATE StereoAvoid::Warnings)
+
 qt_add_executable(stereo-avoid main.cpp)
-target_link_libraries(stereo-avoid PRIVATE stereoavoid_app StereoAvoid::Ui StereoAvoid::Warnings)
+target_link_libraries(stereo-avoid PRIVATE stereoavoid_app stereoavoid_app_gui StereoAvoid::Ui StereoAvoid::Warnings)
 install(TARGETS stereo-avoid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -39,6 +39,10 @@ CommandLine::CommandLine()
 
     m_parser.addOption({QStringLiteral("headless"),
                         QStringLiteral("No window: print one JSON object per frame on stdout.")});
+    m_parser.addOption({QStringLiteral("screenshot"),
+                        QStringLiteral("Run the operator window and save one PNG of it per processed frame into "
+                                       "DIR, then exit; with -platform offscreen it needs no display."),
+                        QStringLiteral("DIR")});
     m_parser.addOption({QStringLiteral("disparity"),
                         QStringLiteral("Decide on a given disparity map (8- or 16-bit PNG/PGM, float PFM) "
                                        "instead of capturing."),
@@ -151,6 +155,7 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
             m_error = QStringLiteral("--%1: %2").arg(name, QString::fromStdString(applied.error()));
             return Outcome::BadUsage;
         }
+        m_options.givenParameters.emplace_back(spec.key);
     }
 
     if (auto valid = m_options.settings.matcher.validate(); !valid) {
@@ -212,8 +217,18 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         return Outcome::BadUsage;
     }
 
-    m_options.mode = m_parser.isSet(QStringLiteral("headless")) ? RunOptions::Mode::Headless
-                                                                : RunOptions::Mode::Gui;
+    m_options.screenshotDir = m_parser.value(QStringLiteral("screenshot"));
+    if (m_parser.isSet(QStringLiteral("headless")) && m_parser.isSet(QStringLiteral("screenshot"))) {
+        m_error = QStringLiteral("--headless and --screenshot are two modes; give one");
+        return Outcome::BadUsage;
+    }
+    if (m_parser.isSet(QStringLiteral("screenshot")) && m_options.disparityFile) {
+        m_error = QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless");
+        return Outcome::BadUsage;
+    }
+    m_options.mode = m_parser.isSet(QStringLiteral("headless"))     ? RunOptions::Mode::Headless
+                     : m_parser.isSet(QStringLiteral("screenshot")) ? RunOptions::Mode::Screenshot
+                                                                    : RunOptions::Mode::Gui;
     m_options.logRules = m_parser.value(QStringLiteral("log-rules"));
     return Outcome::Run;
 }

@@ -7,14 +7,17 @@
 #include <QStringList>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace stereoavoid {
 
 // What the command line asks for.
 struct RunOptions {
-    enum class Mode { Gui, Headless };
+    enum class Mode { Gui, Headless, Screenshot };
     Mode mode = Mode::Gui;
     Settings settings;
+    std::vector<std::string> givenParameters; // table keys set on the command line
     std::optional<QString> disparityFile; // --disparity
     std::optional<QString> leftFile;      // --left / --right: a stereo pair
     std::optional<QString> rightFile;
@@ -26,6 +29,7 @@ struct RunOptions {
     double framesPerSecond = -1.0;         // --fps; < 0: the source's own pace
     bool swapLeftRight = false;
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
+    QString screenshotDir;  // --screenshot DIR
     QString saveDisparity;
     QString saveRectifiedDir;
     QString logRules;

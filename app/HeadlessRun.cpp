@@ -1,9 +1,9 @@
 #include "app/HeadlessRun.h"
 
-#include "app/DisparitySource.h"
 #include "app/ExitCode.h"
 #include "core/CalibrationReader.h"
 #include "core/Decision.h"
+#include "core/DisparityReader.h"
 #include "core/DisparityWriter.h"
 #include "core/FrameAnalyzer.h"
 #include "core/FrameReport.h"
@@ -85,16 +85,17 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
         err << "stereo-avoid: " << f.message << Qt::endl;
         return f.exitCode;
     };
-    auto loaded = loadDisparity(options);
-    if (!loaded)
-        return fail(badInput(loaded.error()));
+    const std::string path = options.disparityFile->toStdString();
+    auto map = readDisparityMap(path, options.settings.disparityEncoding);
+    if (!map)
+        return fail(badInput(map.error()));
     const DecisionParameters parameters = options.settings.decisionParameters();
-    if (auto bad = checkBand(parameters, loaded->map.height()))
+    if (auto bad = checkBand(parameters, map->height()))
         return fail(*bad);
 
     FrameResult result;
-    result.disparity = std::move(loaded->map);
-    result.report.source = loaded->source;
+    result.disparity = std::move(*map);
+    result.report.source = path;
     result = FrameAnalyzer().decideAgain(result, parameters);
     if (auto failed = saveOutputs(options, result, false))
         return fail(*failed);

@@ -1,12 +1,20 @@
 #include "app/CommandLine.h"
-#include "app/DisparitySource.h"
 #include "app/ExitCode.h"
+#include "app/GuiStart.h"
 #include "app/HeadlessRun.h"
+#include "app/ScreenshotRun.h"
 #include "core/Version.h"
+#include "core/ParameterTable.h"
+#include "core/SettingsJson.h"
+#include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
+#include "ui/UiSettings.h"
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
 #include <QLoggingCategory>
 #include <QTextStream>
 
@@ -23,15 +31,36 @@ void setApplicationInfo()
     QCoreApplication::setOrganizationName(QStringLiteral("StereoAvoid"));
 }
 
+// The settings of the last session, with what the command line gives on top.
+Settings startingSettings(const RunOptions &options)
+{
+    Settings settings = options.settings;
+    const QSettings stored;
+    const QJsonObject last = QJsonDocument::fromJson(stored.value(UiSettings::kLastSettings).toString().toUtf8()).object();
+    if (auto restored = settingsFromJson(last); !last.isEmpty() && restored) {
+        settings = *restored;
+        for (const std::string &key : options.givenParameters) {
+            const ParameterSpec *spec = findParameter(key);
+            spec->write(settings, spec->read(options.settings));
+        }
+    }
+    return settings;
+}
+
 int runGui(const RunOptions &options)
 {
-    MainWindow window(options.settings);
-    if (auto loaded = loadDisparity(options))
-        window.setDisparity(loaded->map, loaded->source);
-    else
-        window.showError(QString::fromStdString(loaded.error())); // the window stays open
+    Pipeline pipeline;
+    MainWindow window(pipeline, startingSettings(options));
     window.show();
-    return QCoreApplication::exec();
+    if (options.disparityFile) {
+        window.sourcePanel()->setMessage(QStringLiteral("--disparity decides on a single map: use it with --headless"), true);
+    } else if (auto started = startSource(window, pipeline, options, false); !started) {
+        // Reported in the window, which stays open for the operator to choose another source.
+        window.sourcePanel()->setMessage(QString::fromStdString(started.error()), true);
+    }
+    const int code = QCoreApplication::exec();
+    pipeline.stop();
+    return code;
 }
 
 } // namespace
@@ -76,5 +105,7 @@ int main(int argc, char **argv)
     }
     QApplication app(argc, argv);
     setApplicationInfo();
+    if (options.mode == RunOptions::Mode::Screenshot)
+        return runScreenshots(options, out, err);
     return runGui(options);
 }

@@ -20,6 +20,8 @@ add_library(stereoavoid_core STATIC
     FrameAnalyzer.h FrameAnalyzer.cpp
     ImagePairReader.h ImagePairReader.cpp
     SettingsJson.h SettingsJson.cpp
+    ProfileFile.h ProfileFile.cpp
+    WindowHistogram.h WindowHistogram.cpp
     ParameterTable.h ParameterTable.cpp
     FrameReport.h FrameReport.cpp
     Logging.h Logging.cpp
@@ -56,7 +58,6 @@ qt_add_resources(stereoavoid_core "bundled_sample"
     PREFIX "/samples"
     BASE "${PROJECT_SOURCE_DIR}/resources/samples"
     FILES
-        "${PROJECT_SOURCE_DIR}/resources/samples/middlebury-teddy/disp2.png"
         "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/stereo.yaml"
         "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/chair01_left.jpg"
         "${PROJECT_SOURCE_DIR}/resources/samples/bumblebee2/chair01_right.jpg"

@@ -29,8 +29,8 @@ const cv::Mat &asGrey(const cv::Mat &image, cv::Mat &scratch)
 
 std::string sizeText(const cv::Mat &m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
-// OpenCV's fixed point (1/16 px, below min disparity = unmatched) to pixels with NaN, over row
-// stripes in parallel: this runs on every frame, beside the matcher's own cost.
+// OpenCV's fixed point (1/16 px, below min disparity = unmatched) to pixels with NaN. A plain
+// vectorised loop: a fraction of a millisecond at 640x480, beside the matcher's own cost.
 void toPixels(const cv::Mat &fixedPoint, int minDisparity, DisparityMap &map)
 {
     const short firstValid = static_cast<short>(minDisparity * int(cv::StereoMatcher::DISP_SCALE));
@@ -38,17 +38,15 @@ void toPixels(const cv::Mat &fixedPoint, int minDisparity, DisparityMap &map)
     const float scale = 1.0f / static_cast<float>(int(cv::StereoMatcher::DISP_SCALE));
     const int blind = map.blindColumns;
     const int width = fixedPoint.cols;
-    cv::parallel_for_(cv::Range(0, fixedPoint.rows), [&](const cv::Range &rows) {
-        for (int y = rows.start; y < rows.end; ++y) {
-            const short *in = fixedPoint.ptr<short>(y);
-            float *out = map.pixels.ptr<float>(y);
-            for (int x = 0; x < blind; ++x)
-                out[x] = nan; // nothing was searched here, whatever the matcher wrote
+    for (int y = 0; y < fixedPoint.rows; ++y) {
+        const short *in = fixedPoint.ptr<short>(y);
+        float *out = map.pixels.ptr<float>(y);
+        for (int x = 0; x < blind; ++x)
+            out[x] = nan; // nothing was searched here, whatever the matcher wrote
 #pragma omp simd
-            for (int x = blind; x < width; ++x)
-                out[x] = in[x] < firstValid ? nan : static_cast<float>(in[x]) * scale;
-        }
-    });
+        for (int x = blind; x < width; ++x)
+            out[x] = in[x] < firstValid ? nan : static_cast<float>(in[x]) * scale;
+    }
 }
 
 } // namespace

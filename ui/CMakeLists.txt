@@ -1,9 +1,20 @@
 # The operator interface: widgets on top of the core library. QImage and QPixmap live here only.
 add_library(stereoavoid_ui STATIC
     DirectionStyle.h DirectionStyle.cpp
+    ImageConversion.h ImageConversion.cpp
+    SuggestionWidget.h SuggestionWidget.cpp
+    WindowStatsPanel.h WindowStatsPanel.cpp
+    SourcePanel.h SourcePanel.cpp
+    FileDialogs.h FileDialogs.cpp
+    UiSettings.h
     DisparityColorizer.h DisparityColorizer.cpp
-    DisparityView.h DisparityView.cpp
+    WindowOverlayView.h WindowOverlayView.cpp
     MainWindow.h MainWindow.cpp
+    ColorBar.h ColorBar.cpp
+    DisparityHistogram.h DisparityHistogram.cpp
+    SuggestionTimeline.h SuggestionTimeline.cpp
+    FractionBar.h FractionBar.cpp
+    ParameterPanel.h ParameterPanel.cpp
 )
 add_library(StereoAvoid::Ui ALIAS stereoavoid_ui)
 target_link_libraries(stereoavoid_ui

@@ -1,180 +1,520 @@
 #include "ui/MainWindow.h"
 
-#include "core/Decision.h"
-#include "core/FrameReport.h"
-#include "core/ParameterTable.h"
-#include "ui/DirectionStyle.h"
+#include "core/CalibrationReader.h"
+#include "core/SettingsJson.h"
+#include "core/WindowHistogram.h"
+#include "core/capture/SourceFactory.h"
+#include "ui/ColorBar.h"
 #include "ui/DisparityColorizer.h"
-#include "ui/DisparityView.h"
+#include "ui/DisparityHistogram.h"
+#include "ui/ImageConversion.h"
+#include "ui/ParameterPanel.h"
+#include "ui/SuggestionTimeline.h"
+#include "ui/SuggestionWidget.h"
+#include "ui/UiSettings.h"
+#include "ui/WindowOverlayView.h"
+#include "ui/WindowStatsPanel.h"
 
-#include <QComboBox>
+#include <QAction>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QGroupBox>
+#include <QFileDialog>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QHBoxLayout>
+#include <QJsonDocument>
 #include <QLabel>
+#include <QMenuBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QShortcut>
+#include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
-#include <opencv2/core.hpp>
-
+#include <cmath>
 #include <cstring>
 
 namespace stereoavoid {
 
 namespace {
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+constexpr int kDisplayTickMs = 40; // at most 25 redraws a second, however fast results come
 
-QComboBox *choiceBox(std::string_view key, QWidget *parent)
+QString qs(const std::string &s) { return QString::fromStdString(s); }
+
+QImage aboveThresholdMask(const DisparityMap &map, double threshold)
 {
-    auto *box = new QComboBox(parent);
-    const ParameterSpec *spec = findParameter(key);
-    for (std::string_view choice : spec->choices)
-        box->addItem(qs(choice));
-    box->setToolTip(qs(spec->help));
-    return box;
+    cv::Mat1b above;
+    cv::compare(map.pixels, threshold, above, cv::CMP_GT);
+    QImage mask(above.cols, above.rows, QImage::Format_Alpha8);
+    for (int y = 0; y < above.rows; ++y)
+        std::memcpy(mask.scanLine(y), above.ptr(y), static_cast<std::size_t>(above.cols));
+    return mask;
 }
 
-QDoubleSpinBox *numberBox(std::string_view key, int decimals, double step, QWidget *parent)
+QDockWidget *dock(const QString &title, const QString &name, QWidget *content, QMainWindow *window)
 {
-    auto *box = new QDoubleSpinBox(parent);
-    const ParameterSpec *spec = findParameter(key);
-    box->setRange(spec->minimum, spec->maximum);
-    box->setDecimals(decimals);
-    box->setSingleStep(step);
-    if (!spec->unit.empty())
-        box->setSuffix(QStringLiteral(" ") + qs(spec->unit));
-    box->setToolTip(qs(spec->help));
-    return box;
+    auto *d = new QDockWidget(title, window);
+    d->setObjectName(name);
+    d->setWidget(content);
+    return d;
 }
 
 } // namespace
 
-MainWindow::MainWindow(const Settings &settings, QWidget *parent)
+MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *parent)
     : QMainWindow(parent)
+    , m_pipeline(pipeline)
     , m_settings(settings)
 {
-    setWindowTitle(QStringLiteral("StereoAvoid"));
-    m_view = new DisparityView(this);
-    setCentralWidget(m_view);
-    buildPanel();
-    setDecisionParameters(settings.decision);
-    resize(1100, 640);
+    setWindowTitle(tr("StereoAvoid"));
+    m_clock.start();
+    buildViews();
+    buildDocks();
+    buildMenusAndShortcuts();
+
+    m_displayTick.setSingleShot(true);
+    m_displayTick.setInterval(kDisplayTickMs);
+    connect(&m_displayTick, &QTimer::timeout, this, &MainWindow::render);
+
+    connect(&m_pipeline, &Pipeline::resultReady, this, &MainWindow::onResult);
+    connect(&m_pipeline, &Pipeline::sourceStatusChanged, m_sourcePanel, &SourcePanel::setStatus);
+    connect(&m_pipeline, &Pipeline::errorOccurred, this, [this](const QString &message) {
+        m_sourcePanel->setMessage(message, true);
+        statusBar()->showMessage(message, 10000);
+    });
+    connect(&m_pipeline, &Pipeline::sourceEnded, this, [this](const QString &message) {
+        m_sourcePanel->setMessage(tr("ended: %1").arg(message), false);
+    });
+    connect(&m_pipeline, &Pipeline::recordingStopped, this, [this](const QString &message) {
+        m_sourcePanel->setRecording(false);
+        m_sourcePanel->setMessage(message, true);
+    });
+
+    applySettings(m_settings);
+    restoreUiState();
 }
 
-void MainWindow::buildPanel()
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildViews()
 {
-    auto *panel = new QWidget(this);
-    auto *layout = new QVBoxLayout(panel);
+    m_referenceView = new WindowOverlayView(this);
+    m_referenceView->setObjectName(QStringLiteral("referenceView"));
+    m_referenceView->setTitle(tr("Reference (left, rectified)"));
+    m_referenceView->setShowStatistics(false);
+    m_disparityView = new WindowOverlayView(this);
+    m_disparityView->setObjectName(QStringLiteral("disparityView"));
+    m_disparityView->setTitle(tr("Disparity"));
+    m_colorBar = new ColorBar(this);
+    m_colorBar->setObjectName(QStringLiteral("colorBar"));
 
-    m_suggestion = new QLabel(panel);
-    m_suggestion->setAlignment(Qt::AlignCenter);
-    m_suggestion->setMinimumHeight(120);
-    m_suggestion->setObjectName(QStringLiteral("suggestion"));
-    layout->addWidget(m_suggestion);
+    auto *disparityBox = new QWidget(this);
+    auto *row = new QHBoxLayout(disparityBox);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->addWidget(m_disparityView, 1);
+    row->addWidget(m_colorBar);
 
-    auto *methods = new QGroupBox(QStringLiteral("All methods"), panel);
-    auto *methodsLayout = new QFormLayout(methods);
-    const std::array<QString, 3> names{QStringLiteral("mean"), QStringLiteral("threshold"), QStringLiteral("multi")};
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        m_methodOutcomes[i] = new QLabel(methods);
-        methodsLayout->addRow(names[i], m_methodOutcomes[i]);
+    m_splitter = new QSplitter(Qt::Horizontal, this);
+    m_splitter->addWidget(m_referenceView);
+    m_splitter->addWidget(disparityBox);
+    m_splitter->setChildrenCollapsible(false);
+    setCentralWidget(m_splitter);
+
+    for (WindowOverlayView *view : {m_referenceView, m_disparityView}) {
+        connect(view, &WindowOverlayView::cursorMoved, this, [this](QPoint pixel) {
+            m_cursor = pixel;
+            m_referenceView->setCursorPosition(pixel);
+            m_disparityView->setCursorPosition(pixel);
+            updateCursorReadout();
+        });
     }
-    layout->addWidget(methods);
+}
 
-    auto *tuning = new QGroupBox(QStringLiteral("Decision"), panel);
-    auto *form = new QFormLayout(tuning);
-    m_method = choiceBox("method", tuning);
-    m_threshold = numberBox("threshold", 1, 1.0, tuning);
-    m_rate = numberBox("rate", 3, 0.01, tuning);
-    m_invalid = choiceBox("invalid", tuning);
-    form->addRow(qs(findParameter("method")->label), m_method);
-    form->addRow(qs(findParameter("threshold")->label), m_threshold);
-    form->addRow(qs(findParameter("rate")->label), m_rate);
-    form->addRow(qs(findParameter("invalid")->label), m_invalid);
-    layout->addWidget(tuning);
-    layout->addStretch(1);
+void MainWindow::buildDocks()
+{
+    auto *decision = new QWidget(this);
+    auto *decisionLayout = new QVBoxLayout(decision);
+    m_suggestion = new SuggestionWidget(decision);
+    m_windowStats = new WindowStatsPanel(decision);
+    m_timeline = new SuggestionTimeline(decision);
+    m_timeline->setObjectName(QStringLiteral("timeline"));
+    decisionLayout->addWidget(m_suggestion, 3);
+    decisionLayout->addWidget(m_windowStats);
+    decisionLayout->addWidget(m_timeline, 1);
+    addDockWidget(Qt::RightDockWidgetArea, dock(tr("Suggestion"), QStringLiteral("suggestionDock"), decision, this));
 
-    const auto changed = [this] {
-        DecisionParameters p = m_settings.decision;
-        p.method = *decisionMethodFromString(m_method->currentText().toStdString());
-        p.threshold = m_threshold->value();
-        p.rate = m_rate->value();
-        p.invalid = *invalidPolicyFromString(m_invalid->currentText().toStdString());
-        if (!(p == m_settings.decision)) {
-            m_settings.decision = p;
-            reevaluate();
+    m_parameters = new ParameterPanel(this);
+    m_parameters->setObjectName(QStringLiteral("parameterPanel"));
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidget(m_parameters);
+    scroll->setWidgetResizable(true);
+    auto *tuningDock = dock(tr("Tuning"), QStringLiteral("tuningDock"), scroll, this);
+    connect(m_parameters, &ParameterPanel::settingsChanged, this, [this](const Settings &s) { applySettings(s); });
+    connect(m_parameters, &ParameterPanel::profileMessage, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 8000); });
+
+    m_sourcePanel = new SourcePanel(this);
+    m_sourcePanel->setObjectName(QStringLiteral("sourcePanel"));
+    auto *sourceDock = dock(tr("Source"), QStringLiteral("sourceDock"), m_sourcePanel, this);
+    connect(m_sourcePanel, &SourcePanel::openRequested, this, [this](const SourceChoice &c) { openSource(c); });
+    connect(m_sourcePanel, &SourcePanel::playToggled, this, [this](bool playing) {
+        if (playing)
+            m_pipeline.resume();
+        else
+            m_pipeline.pause();
+    });
+    connect(m_sourcePanel, &SourcePanel::stepRequested, this, &MainWindow::stepFrame);
+    connect(m_sourcePanel, &SourcePanel::recordToggled, this, [this](bool record) {
+        if (!record) {
+            m_pipeline.stopRecording();
+            m_sourcePanel->setMessage(tr("recording stopped"), false);
+            return;
         }
-    };
-    connect(m_method, &QComboBox::currentIndexChanged, this, changed);
-    connect(m_invalid, &QComboBox::currentIndexChanged, this, changed);
-    connect(m_threshold, &QDoubleSpinBox::valueChanged, this, changed);
-    connect(m_rate, &QDoubleSpinBox::valueChanged, this, changed);
+        const QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        const QString folder = QDir(base.isEmpty() ? QDir::homePath() : base)
+                                   .filePath(QStringLiteral("stereo-avoid-%1")
+                                                 .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+        if (auto started = m_pipeline.startRecording(folder); !started) {
+            m_sourcePanel->setRecording(false);
+            m_sourcePanel->setMessage(qs(started.error()), true);
+            return;
+        }
+        m_sourcePanel->setRecording(true);
+        m_sourcePanel->setMessage(tr("recording into %1").arg(folder), false);
+    });
 
-    auto *dock = new QDockWidget(QStringLiteral("Decision"), this);
-    dock->setObjectName(QStringLiteral("decisionDock"));
-    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    dock->setWidget(panel);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    m_histogram = new DisparityHistogram(this);
+    m_histogram->setObjectName(QStringLiteral("histogram"));
+    auto *histogramDock = dock(tr("Histograms"), QStringLiteral("histogramDock"), m_histogram, this);
+
+    // The suggestion stays in sight on the right; source, tuning and histograms share the left,
+    // so that the images keep most of a small screen.
+    addDockWidget(Qt::LeftDockWidgetArea, sourceDock);
+    tabifyDockWidget(sourceDock, tuningDock);
+    tabifyDockWidget(tuningDock, histogramDock);
+    sourceDock->raise();
+    resizeDocks({sourceDock}, {300}, Qt::Horizontal);
+
+    m_cursorLabel = new QLabel(this);
+    m_cursorLabel->setObjectName(QStringLiteral("cursorReadout"));
+    m_metricsLabel = new QLabel(this);
+    m_metricsLabel->setObjectName(QStringLiteral("metrics"));
+    statusBar()->addPermanentWidget(m_cursorLabel);
+    statusBar()->addPermanentWidget(m_metricsLabel);
 }
 
-void MainWindow::setDecisionParameters(const DecisionParameters &parameters)
+void MainWindow::buildMenusAndShortcuts()
 {
-    m_settings.decision = parameters;
-    const QSignalBlocker b1(m_method), b2(m_threshold), b3(m_rate), b4(m_invalid);
-    m_method->setCurrentText(qs(toString(parameters.method)));
-    m_threshold->setValue(parameters.threshold);
-    m_rate->setValue(parameters.rate);
-    m_invalid->setCurrentText(qs(toString(parameters.invalid)));
-    reevaluate();
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("Open &calibration..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Stereo calibration"), QString(),
+                                                          tr("Calibrations (*.yaml *.yml *.xml);;All files (*)"));
+        if (!path.isEmpty())
+            loadCalibration(path);
+    });
+    QAction *snapshot = file->addAction(tr("Save &snapshot"), this, &MainWindow::saveSnapshot);
+    snapshot->setShortcut(QKeySequence::Save);
+    file->addSeparator();
+    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    m_stackAction = view->addAction(tr("&Stack the views"));
+    m_stackAction->setCheckable(true);
+    m_stackAction->setObjectName(QStringLiteral("stackAction"));
+    connect(m_stackAction, &QAction::triggered, this, [this](bool stacked) {
+        m_layoutChosen = true;
+        setStacked(stacked);
+    });
+    m_tintAction = view->addAction(tr("&Tint pixels above T"));
+    m_tintAction->setCheckable(true);
+    m_tintAction->setChecked(true);
+    connect(m_tintAction, &QAction::toggled, this, [this] { m_latest = m_latest ? m_latest : m_shown; render(); });
+    QAction *fullScreen = view->addAction(tr("&Full screen"));
+    fullScreen->setShortcut(Qt::Key_F11);
+    connect(fullScreen, &QAction::triggered, this, [this] { setWindowState(windowState() ^ Qt::WindowFullScreen); });
+    view->addSeparator();
+    for (QDockWidget *d : findChildren<QDockWidget *>())
+        view->addAction(d->toggleViewAction());
+
+    QMenu *control = menuBar()->addMenu(tr("&Control"));
+    QAction *pause = control->addAction(tr("&Pause / play"), this, &MainWindow::togglePause);
+    pause->setShortcut(Qt::Key_Space);
+    QAction *step = control->addAction(tr("&Step one frame"), this, &MainWindow::stepFrame);
+    step->setShortcuts({QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_Left)});
+    control->addSeparator();
+    const std::array<std::pair<DecisionMethod, QString>, 3> methods{
+        {{DecisionMethod::Mean, tr("Method: &mean")},
+         {DecisionMethod::Threshold, tr("Method: &threshold")},
+         {DecisionMethod::Multi, tr("Method: m&ulti-threshold")}}};
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+        QAction *a = control->addAction(methods[i].second);
+        a->setShortcut(QKeySequence(Qt::Key_1 + int(i)));
+        const DecisionMethod method = methods[i].first;
+        connect(a, &QAction::triggered, this, [this, method] { selectMethod(method); });
+    }
+    // Shortcuts work wherever the focus is, spin boxes included.
+    for (QAction *a : {pause, step})
+        a->setShortcutContext(Qt::ApplicationShortcut);
 }
 
-void MainWindow::setDisparity(const DisparityMap &map, const std::string &source)
+void MainWindow::restoreUiState()
 {
-    m_map = map;
-    m_source = source;
-    statusBar()->showMessage(QStringLiteral("%1 (%2x%3)").arg(qs(source)).arg(map.width()).arg(map.height()));
-    reevaluate();
+    const QSettings settings;
+    if (!restoreGeometry(settings.value(UiSettings::kGeometry).toByteArray())) {
+        // First start: most of the screen, and never more than a 1024x768 one can show.
+        const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry()
+                                                              : QRect(0, 0, 1024, 768);
+        resize(std::max(1000, screen.width() * 9 / 10), std::max(700, screen.height() * 9 / 10));
+        if (screen.width() < 1100)
+            resize(screen.size() - QSize(16, 40));
+    }
+    restoreState(settings.value(UiSettings::kState).toByteArray());
+    m_layoutChosen = settings.contains(UiSettings::kStacked);
+    if (m_layoutChosen)
+        setStacked(settings.value(UiSettings::kStacked).toBool());
+    m_tintAction->setChecked(settings.value(UiSettings::kTintAbove, true).toBool());
 }
 
-void MainWindow::showError(const QString &message)
+void MainWindow::closeEvent(QCloseEvent *event)
 {
-    statusBar()->showMessage(message);
-    m_suggestion->setText(QStringLiteral("<span style='font-size:20pt'>no data</span><br>%1").arg(message.toHtmlEscaped()));
+    QSettings settings;
+    settings.setValue(UiSettings::kGeometry, saveGeometry());
+    settings.setValue(UiSettings::kState, saveState());
+    if (m_layoutChosen)
+        settings.setValue(UiSettings::kStacked, isStacked());
+    settings.setValue(UiSettings::kTintAbove, m_tintAction->isChecked());
+    settings.setValue(UiSettings::kLastSettings,
+                      QString::fromUtf8(QJsonDocument(settingsToJson(m_settings)).toJson(QJsonDocument::Compact)));
+    QMainWindow::closeEvent(event);
 }
 
-void MainWindow::reevaluate()
+void MainWindow::setStacked(bool stacked)
 {
-    if (m_map.empty())
+    m_splitter->setOrientation(stacked ? Qt::Vertical : Qt::Horizontal);
+    if (m_stackAction && m_stackAction->isChecked() != stacked)
+        m_stackAction->setChecked(stacked);
+}
+
+void MainWindow::resizeEvent(QResizeEvent *event)
+{
+    QMainWindow::resizeEvent(event);
+    // Until the operator chooses, two 4:3 images go side by side only where they fit that way.
+    if (!m_layoutChosen && m_splitter)
+        setStacked(m_splitter->width() < m_splitter->height() * 2);
+}
+
+bool MainWindow::isStacked() const { return m_splitter->orientation() == Qt::Vertical; }
+
+Settings MainWindow::settings() const { return m_settings; }
+
+void MainWindow::applySettings(const Settings &settings)
+{
+    if (auto applied = m_pipeline.setSettings(settings); !applied) {
+        statusBar()->showMessage(qs(applied.error()), 8000);
+        m_parameters->setSettings(m_settings); // the panel goes back to what is in force
         return;
-    FrameReport report;
-    report.source = m_source;
-    report.parameters = m_settings.decisionParameters();
-    report.decision = evaluate(m_map, report.parameters);
+    }
+    m_settings = settings;
+    if (!(m_parameters->settings().decision == settings.decision && m_parameters->settings().matcher == settings.matcher))
+        m_parameters->setSettings(settings);
+    m_colorBar->setRange(settings.matcher.range.minDisparity, settings.matcher.range.maxDisparity());
+    m_colorBar->setThreshold(settings.decision.threshold);
+    m_timeline->setSelectedMethod(settings.decision.method);
+}
+
+void MainWindow::selectMethod(DecisionMethod method)
+{
+    Settings s = m_settings;
+    s.decision.method = method;
+    applySettings(s);
+}
+
+void MainWindow::useCalibration(std::optional<StereoCalibration> calibration, const QString &origin)
+{
+    m_calibration = calibration;
+    m_pipeline.setCalibration(calibration);
+    m_parameters->setCalibration(calibration);
+    if (calibration)
+        m_colorBar->setDepthScale(calibration->focalLength() * calibration->baseline());
+    else
+        m_colorBar->setDepthScale(std::nullopt);
+    if (!origin.isEmpty())
+        statusBar()->showMessage(tr("calibration: %1").arg(origin), 8000);
+}
+
+bool MainWindow::loadCalibration(const QString &path)
+{
+    auto calibration = readCalibration(path.toStdString());
+    if (!calibration) {
+        m_sourcePanel->setMessage(qs(calibration.error()), true);
+        return false;
+    }
+    m_userCalibration = true;
+    useCalibration(std::move(*calibration), path);
+    return true;
+}
+
+bool MainWindow::openSource(const SourceChoice &choice)
+{
+    SourceOptions options;
+    options.loop = choice.loop;
+    options.framesPerSecond = choice.framesPerSecond;
+    std::unique_ptr<FrameSource> source;
+    QString description;
+    if (choice.spec.isEmpty()) {
+        if (choice.left.isEmpty() || choice.right.isEmpty()) {
+            m_sourcePanel->setMessage(tr("a stereo pair needs a left and a right image"), true);
+            return false;
+        }
+        source = pairSource(choice.left.toStdString(), choice.right.toStdString(), options);
+        if (auto opened = source->open(); !opened) {
+            m_sourcePanel->setMessage(qs(opened.error()), true);
+            return false;
+        }
+    } else {
+        auto opened = stereoavoid::openSource(choice.spec.toStdString(), options);
+        if (!opened) {
+            m_sourcePanel->setMessage(qs(opened.error().message), true); // the current source stays
+            return false;
+        }
+        source = std::move(*opened);
+    }
+    description = qs(source->description());
+    if (!m_userCalibration) {
+        std::optional<StereoCalibration> calibration;
+        if (const std::string file = source->calibrationFile(); !file.empty()) {
+            if (auto read = readCalibration(file))
+                calibration = std::move(*read);
+            else
+                m_sourcePanel->setMessage(qs(read.error()), true);
+        }
+        useCalibration(std::move(calibration), QString());
+    }
+    m_pipeline.setSource(std::move(source));
+    if (!m_pipeline.isRunning())
+        m_pipeline.start();
+    m_sourcePanel->setCurrentSource(description);
+    m_suggestion->setUnavailable(tr("waiting for the first frame"));
+    return true;
+}
+
+void MainWindow::togglePause()
+{
+    const bool playing = !m_sourcePanel->isPlaying();
+    m_sourcePanel->setPlaying(playing);
+    if (playing)
+        m_pipeline.resume();
+    else
+        m_pipeline.pause();
+}
+
+void MainWindow::stepFrame()
+{
+    m_sourcePanel->setPlaying(false);
+    m_pipeline.step();
+}
+
+void MainWindow::onResult(const PipelineResult &result)
+{
+    m_latest = result;
+    if (!result.decisionOnly) {
+        const qint64 now = m_clock.elapsed();
+        m_resultTimes.push_back(now);
+        while (!m_resultTimes.empty() && m_resultTimes.front() < now - 2000)
+            m_resultTimes.pop_front();
+    }
+    if (m_renderEveryResult)
+        render();
+    else if (!m_displayTick.isActive())
+        m_displayTick.start();
+}
+
+void MainWindow::renderNow()
+{
+    m_displayTick.stop();
+    render();
+}
+
+void MainWindow::render()
+{
+    if (!m_latest)
+        return;
+    const PipelineResult result = std::move(*m_latest);
+    m_latest.reset();
+    const FrameResult &frame = result.frame;
+    const FrameReport &report = frame.report;
 
     const DisparityColorizer colorizer(m_settings.matcher.range.minDisparity, m_settings.matcher.range.maxDisparity());
-    cv::Mat1b above;
-    cv::compare(m_map.pixels, report.parameters.threshold, above, cv::CMP_GT);
-    QImage mask(above.cols, above.rows, QImage::Format_Alpha8);
-    for (int y = 0; y < above.rows; ++y)
-        std::memcpy(mask.scanLine(y), above.ptr(y), static_cast<std::size_t>(above.cols));
-    m_view->setFrame(colorizer.colorize(m_map), report);
-    m_view->setAboveMask(mask);
+    m_referenceView->setFrame(toQImage(frame.reference), report);
+    m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
+    m_disparityView->setAboveMask(m_tintAction->isChecked() ? aboveThresholdMask(frame.disparity, report.parameters.threshold)
+                                                            : QImage());
+    m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
+    m_windowStats->setReport(report);
+    m_histogram->setHistograms(computeWindowHistograms(frame.disparity, report.decision.stats, report.parameters.maxDisparity),
+                               report.parameters.maxDisparity, report.parameters.threshold);
+    if (!result.decisionOnly)
+        m_timeline->addSample(frame.captureTimestampUs / 1000, report.decision.decisions);
 
-    const Direction d = report.decision.suggestion;
-    m_suggestion->setText(QStringLiteral("<div style='font-size:56pt; color:%1'>%2</div>"
-                                         "<div style='font-size:18pt; color:%1'><b>%3</b></div>")
-                              .arg(directionColor(d).name(), directionSymbol(d), directionLabel(d)));
-    const Decisions &all = report.decision.decisions;
-    const std::array<Direction, 3> outcomes{all.mean, all.threshold, all.multi};
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-        const bool selected = static_cast<int>(i) == static_cast<int>(report.parameters.method);
-        m_methodOutcomes[i]->setText(QStringLiteral("<span style='color:%1'>%2 %3</span>%4")
-                                         .arg(directionColor(outcomes[i]).name(), directionSymbol(outcomes[i]),
-                                              directionLabel(outcomes[i]),
-                                              selected ? QStringLiteral(" &nbsp;<b>(selected)</b>") : QString()));
+    // Frame rate over the last two seconds, stage times, latency, drops.
+    const double fps = m_resultTimes.size() > 1
+        ? 1000.0 * double(m_resultTimes.size() - 1) / double(std::max<qint64>(1, m_resultTimes.back() - m_resultTimes.front()))
+        : 0.0;
+    QString stages;
+    for (const auto &[stage, ms] : report.timingsMs)
+        stages += QStringLiteral(" %1 %2").arg(qs(stage)).arg(ms, 0, 'f', 1);
+    m_metricsLabel->setText(tr("%1 fps |%2 ms | latency %3 ms | frame %4 | dropped %5")
+                                .arg(fps, 0, 'f', 1)
+                                .arg(stages)
+                                .arg(result.measurements.latencyMs, 0, 'f', 0)
+                                .arg(report.frame)
+                                .arg(result.measurements.droppedFrames + result.measurements.droppedResults));
+    m_shown = result;
+    ++m_framesShown;
+    updateCursorReadout();
+    emit frameShown(result);
+}
+
+void MainWindow::updateCursorReadout()
+{
+    if (!m_shown || m_cursor.x() < 0) {
+        m_cursorLabel->clear();
+        return;
     }
+    const DisparityMap &map = m_shown->frame.disparity;
+    if (m_cursor.x() >= map.width() || m_cursor.y() >= map.height()) {
+        m_cursorLabel->clear();
+        return;
+    }
+    const float d = map.pixels(m_cursor.y(), m_cursor.x());
+    QString text = tr("x %1 y %2 | ").arg(m_cursor.x()).arg(m_cursor.y());
+    if (std::isnan(d)) {
+        text += m_cursor.x() < map.blindColumns ? tr("blind column: nothing searched") : tr("no match");
+    } else {
+        text += tr("d %1 px").arg(double(d), 0, 'f', 2);
+        if (m_calibration && d > 0)
+            text += tr(" | %1 m").arg(m_calibration->depthOf(d), 0, 'f', 2);
+    }
+    m_cursorLabel->setText(text);
+}
+
+void MainWindow::saveSnapshot()
+{
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
+    const QString folder = base.isEmpty() ? QDir::homePath() : base;
+    QDir().mkpath(folder);
+    const QString path = QDir(folder).filePath(
+        QStringLiteral("stereo-avoid-%1.png").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"))));
+    if (grab().save(path))
+        statusBar()->showMessage(tr("snapshot saved: %1").arg(path), 8000);
+    else
+        statusBar()->showMessage(tr("%1: the snapshot cannot be written").arg(path), 8000);
 }
 
 } // namespace stereoavoid

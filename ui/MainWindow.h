@@ -1,52 +1,115 @@
 #pragma once
 
-#include "core/DisparityMap.h"
 #include "core/Settings.h"
+#include "core/pipeline/Pipeline.h"
+#include "ui/SourcePanel.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QTimer>
 
-#include <array>
-#include <string>
+#include <deque>
+#include <optional>
 
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
+class QSplitter;
 
 namespace stereoavoid {
 
-class DisparityView;
+class ColorBar;
+class DisparityHistogram;
+class ParameterPanel;
+class SuggestionTimeline;
+class SuggestionWidget;
+class WindowOverlayView;
+class WindowStatsPanel;
 
-// The operator window: the disparity map with the three windows, the suggestion and the
-// outcome of every method, with the decision parameters tunable live.
+// The operator window: the rectified reference and the disparity map with the three windows,
+// the suggestion with every method's outcome, per-window statistics, histograms and a timeline,
+// the tuning panel and the source controls. It never waits for the camera or the matcher: the
+// pipeline works on its own threads and hands results over as values.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 
 public:
-    explicit MainWindow(const Settings &settings, QWidget *parent = nullptr);
+    MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *parent = nullptr);
+    ~MainWindow() override;
 
-    void setDisparity(const DisparityMap &map, const std::string &source);
-    void showError(const QString &message);
-    const Settings &settings() const { return m_settings; }
+    // Opens a source and hands it to the pipeline; errors are shown in the source panel and the
+    // current source stays.
+    bool openSource(const SourceChoice &choice);
+    // A calibration chosen by the operator (overrides the one that came with the source).
+    bool loadCalibration(const QString &path);
+    void setStacked(bool stacked);
+    bool isStacked() const;
+
+    Settings settings() const;
+    const std::optional<StereoCalibration> &calibration() const { return m_calibration; }
+    // Hands complete settings to the pipeline and the panels; a refused value leaves them as they were.
+    void applySettings(const Settings &settings);
+    SuggestionWidget *suggestionWidget() const { return m_suggestion; }
+    SourcePanel *sourcePanel() const { return m_sourcePanel; }
+    ParameterPanel *parameterPanel() const { return m_parameters; }
+    long long framesShown() const { return m_framesShown; }
+    // Paints the newest result now instead of at the next display tick.
+    void renderNow();
+    // Every result drawn as it comes (screenshot runs), instead of the newest at each display tick.
+    void setRenderEveryResult(bool every) { m_renderEveryResult = every; }
+
+signals:
+    // After a result has been drawn (for screenshot runs).
+    void frameShown(const stereoavoid::PipelineResult &result);
 
 public slots:
-    void setDecisionParameters(const DecisionParameters &parameters);
+    void saveSnapshot();
+    void togglePause();
+    void stepFrame();
+    void selectMethod(stereoavoid::DecisionMethod method);
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
-    void buildPanel();
-    void reevaluate();
+    void buildViews();
+    void buildDocks();
+    void buildMenusAndShortcuts();
+    void restoreUiState();
+    void useCalibration(std::optional<StereoCalibration> calibration, const QString &origin);
+    void onResult(const PipelineResult &result);
+    void render();
+    void updateCursorReadout();
 
+    Pipeline &m_pipeline;
     Settings m_settings;
-    DisparityMap m_map;
-    std::string m_source;
+    std::optional<StereoCalibration> m_calibration;
+    bool m_userCalibration = false;
 
-    DisparityView *m_view = nullptr;
-    QLabel *m_suggestion = nullptr;
-    std::array<QLabel *, 3> m_methodOutcomes{};
-    QComboBox *m_method = nullptr;
-    QDoubleSpinBox *m_threshold = nullptr;
-    QDoubleSpinBox *m_rate = nullptr;
-    QComboBox *m_invalid = nullptr;
+    QSplitter *m_splitter = nullptr;
+    WindowOverlayView *m_referenceView = nullptr;
+    WindowOverlayView *m_disparityView = nullptr;
+    ColorBar *m_colorBar = nullptr;
+    SuggestionWidget *m_suggestion = nullptr;
+    WindowStatsPanel *m_windowStats = nullptr;
+    SuggestionTimeline *m_timeline = nullptr;
+    DisparityHistogram *m_histogram = nullptr;
+    ParameterPanel *m_parameters = nullptr;
+    SourcePanel *m_sourcePanel = nullptr;
+    QLabel *m_cursorLabel = nullptr;
+    QLabel *m_metricsLabel = nullptr;
+    QAction *m_tintAction = nullptr;
+    QAction *m_stackAction = nullptr;
+    bool m_layoutChosen = false; // the operator chose side by side or stacked; else it follows the shape
+
+    std::optional<PipelineResult> m_latest; // newest result, not yet drawn
+    std::optional<PipelineResult> m_shown;  // what is on screen
+    QTimer m_displayTick;                   // coalesces redraws
+    QPoint m_cursor{-1, -1};
+    std::deque<qint64> m_resultTimes; // for the frame rate
+    QElapsedTimer m_clock;
+    long long m_framesShown = 0;
+    bool m_renderEveryResult = false;
 };
 
 } // namespace stereoavoid

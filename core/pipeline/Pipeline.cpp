@@ -74,7 +74,7 @@ void Pipeline::setSource(std::unique_ptr<FrameSource> source)
     stopCapture();
     std::shared_ptr<FrameSource> shared(std::move(source));
     if (shared) {
-        shared->setStatusListener([this](const SourceStatus &status) { emit sourceStatusChanged(status); });
+        shared->setStatusListener([this](const SourceStatus &status) { onOwnerThread([this, status] { emit sourceStatusChanged(status); }); });
     }
     {
         const std::lock_guard lock(m_mutex);
@@ -168,14 +168,14 @@ void Pipeline::captureLoop(std::stop_token stop)
         return;
     if (!source->isOpen()) {
         if (auto opened = source->open(); !opened) {
-            emit errorOccurred(QString::fromStdString(opened.error()));
+            notify(&Pipeline::errorOccurred, QString::fromStdString(opened.error()));
             return;
         }
     }
     long long captured = 0;
     while (!stop.stop_requested()) {
         if (m_frameLimit >= 0 && captured >= m_frameLimit) {
-            emit sourceEnded(QStringLiteral("%1 frames captured").arg(captured));
+            notify(&Pipeline::sourceEnded, QStringLiteral("%1 frames captured").arg(captured));
             break;
         }
         {
@@ -194,10 +194,10 @@ void Pipeline::captureLoop(std::stop_token stop)
             if (e.kind == GrabError::Kind::Timeout)
                 continue;
             if (e.kind == GrabError::Kind::EndOfStream) {
-                emit sourceEnded(QString::fromStdString(e.message));
+                notify(&Pipeline::sourceEnded, QString::fromStdString(e.message));
                 break;
             }
-            emit errorOccurred(QString::fromStdString(e.message));
+            notify(&Pipeline::errorOccurred, QString::fromStdString(e.message));
             if (!source->isOpen())
                 break;
             continue; // one bad frame (a mismatched pair, a corrupt frame): the next may be fine
@@ -212,7 +212,7 @@ void Pipeline::captureLoop(std::stop_token stop)
             const std::lock_guard lock(m_recorderMutex);
             if (m_recorder.isRecording()) {
                 if (auto recorded = m_recorder.record(*pair); !recorded)
-                    emit recordingStopped(QString::fromStdString(recorded.error()));
+                    notify(&Pipeline::recordingStopped, QString::fromStdString(recorded.error()));
             }
         }
         if (m_delivery == Delivery::EveryFrame) {
@@ -270,7 +270,7 @@ void Pipeline::processLoop(std::stop_token stop)
         auto frame = analyzer.analyze(job->pair);
         if (!frame) {
             --m_inFlight;
-            emit errorOccurred(QString::fromStdString(frame.error()));
+            notify(&Pipeline::errorOccurred, QString::fromStdString(frame.error()));
             continue;
         }
         PipelineResult result;
@@ -319,6 +319,18 @@ bool Pipeline::isRecording() const
 bool Pipeline::isIdle() const
 {
     return m_inFlight == 0 && !m_deliveryPending && !m_results.hasItem();
+}
+
+template <typename F>
+void Pipeline::onOwnerThread(F &&function)
+{
+    // Every signal leaves from the owner's thread, whoever is listening and however connected.
+    QMetaObject::invokeMethod(this, std::forward<F>(function), Qt::QueuedConnection);
+}
+
+void Pipeline::notify(void (Pipeline::*signal)(const QString &), const QString &message)
+{
+    onOwnerThread([this, signal, message] { emit(this->*signal)(message); });
 }
 
 void Pipeline::publish(PipelineResult result)

@@ -98,6 +98,9 @@ private:
     void stopCapture();
     void startCapture();
     void publish(PipelineResult result);
+    template <typename F>
+    void onOwnerThread(F &&function);
+    void notify(void (Pipeline::*signal)(const QString &), const QString &message);
     void deliver();
 
     mutable std::mutex m_mutex; // guards the fields below it that are shared across threads

@@ -268,5 +268,15 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestPipeline)
+int main(int argc, char **argv)
+{
+#if defined(__SANITIZE_THREAD__)
+    // OpenCV's own thread pool (TBB) is not instrumented, so ThreadSanitizer cannot see it join:
+    // under TSan, OpenCV's internal loops run serially and what is checked is our threading.
+    cv::setNumThreads(0);
+#endif
+    QCoreApplication app(argc, argv);
+    TestPipeline test;
+    return QTest::qExec(&test, argc, argv);
+}
 #include "tst_pipeline.moc"

@@ -1,10 +1,16 @@
-// The operator window on the bundled sample: the suggestion and every method follow tuning.
-#include "core/BundledSample.h"
+// The operator window on the bundled sample: views, suggestion, tuning, shortcuts, bad input.
+#include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
+#include "ui/SourcePanel.h"
+#include "ui/SuggestionWidget.h"
+#include "ui/WindowOverlayView.h"
 
-#include <QComboBox>
-#include <QDoubleSpinBox>
+#include <QAction>
 #include <QLabel>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace stereoavoid;
@@ -13,41 +19,133 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 
+    QTemporaryDir m_config;
+
 private slots:
-    void followsTheThreshold()
+    void initTestCase()
     {
-        const auto sample = BundledSample::disparityMap();
-        QVERIFY(sample);
-        MainWindow window{Settings{}};
-        window.setDisparity(*sample, BundledSample::kDisparityName);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-
-        auto *suggestion = window.findChild<QLabel *>(QStringLiteral("suggestion"));
-        QVERIFY(suggestion);
-        QVERIFY2(suggestion->text().contains(QLatin1String("FORWARD")), qPrintable(suggestion->text()));
-
-        // T = 20 px on Teddy: most of every window is nearer, so multi turns around.
-        auto spins = window.findChildren<QDoubleSpinBox *>();
-        QDoubleSpinBox *threshold = nullptr;
-        for (QDoubleSpinBox *spin : spins)
-            if (spin->suffix().contains(QLatin1String("px")))
-                threshold = spin;
-        QVERIFY(threshold);
-        threshold->setValue(20.0);
-        QCOMPARE(window.settings().decision.threshold, 20.0);
-        QVERIFY2(suggestion->text().contains(QLatin1String("TURN AROUND")), qPrintable(suggestion->text()));
-
-        threshold->setValue(5000.0); // clamped to the table's range
-        QCOMPARE(threshold->value(), 1024.0);
+        // Keep the user's settings out of it.
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("StereoAvoidTests"));
+        QSettings().clear();
     }
 
-    void showsAnErrorAndKeepsRunning()
+    void showsTheSampleAndFollowsTuning()
     {
-        MainWindow window{Settings{}};
-        window.showError(QStringLiteral("/data/map.png: no such file"));
-        auto *suggestion = window.findChild<QLabel *>(QStringLiteral("suggestion"));
-        QVERIFY(suggestion->text().contains(QLatin1String("no such file")));
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        sample.framesPerSecond = 0.0;
+        QVERIFY(window.openSource(sample));
+        QVERIFY(window.calibration().has_value()); // the sample brings its calibration
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 2, 20000);
+        QVERIFY(window.suggestionWidget()->isAvailable());
+
+        // Disparity view: the window boundaries are drawn where the windows are.
+        auto *view = window.findChild<WindowOverlayView *>(QStringLiteral("disparityView"));
+        QVERIFY(view);
+        const QImage shot = view->grab().toImage();
+        const QTransform t = view->imageToWidget();
+        const QPoint boundary = t.map(QPointF(426.0, 300.0)).toPoint(); // center | right at x = 426
+        bool lineFound = false;
+        for (int dx = -2; dx <= 2 && !lineFound; ++dx) {
+            const QColor c = shot.pixelColor(boundary + QPoint(dx, 0));
+            lineFound = c.lightness() > 200 || c.saturation() > 150;
+        }
+        QVERIFY2(lineFound, "no window boundary at x = 426");
+
+        // Selecting the mean method (key 2 is threshold, 1 is mean) makes it the suggestion.
+        QTest::keyClick(&window, Qt::Key_1);
+        QCOMPARE(window.settings().decision.method == DecisionMethod::Mean, true);
+        pipeline.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(window.suggestionWidget()->suggestion() == Direction::Left, 5000);
+
+        // A very low T with the blind left window read as blocked, decided again on the paused
+        // frame: multi turns around.
+        Settings s = window.settings();
+        s.decision.method = DecisionMethod::Multi;
+        s.decision.threshold = 1.0;
+        s.decision.invalid = InvalidPolicy::Obstacle;
+        window.applySettings(s);
+        QTRY_VERIFY_WITH_TIMEOUT(window.suggestionWidget()->suggestion() == Direction::Rotate, 5000);
+        pipeline.stop();
+    }
+
+    void aSourceThatCannotOpenIsReportedAndTheOldOneStays()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        QVERIFY(window.openSource(sample));
+        SourceChoice camera;
+        camera.spec = QStringLiteral("dc1394");
+        QVERIFY(!window.openSource(camera)); // no camera here
+        auto *state = window.sourcePanel()->findChild<QLabel *>(QStringLiteral("sourceState"));
+        QVERIFY(state->text().contains(QLatin1String("no camera found")));
+        auto *current = window.sourcePanel()->findChild<QLabel *>(QStringLiteral("currentSource"));
+        QVERIFY(current->text().contains(QLatin1String("sample")));
+        QVERIFY(!window.loadCalibration(QStringLiteral("/no/calibration.yaml")));
+        QVERIFY(state->text().contains(QLatin1String("/no/calibration.yaml")));
+        pipeline.stop();
+    }
+
+    void shortcutsPauseAndStep()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        SourceChoice folder;
+        folder.spec = QStringLiteral("dir:" STEREOAVOID_TEST_DATA "/bumblebee2");
+        folder.loop = true;
+        folder.framesPerSecond = 20.0;
+        QVERIFY(window.openSource(folder));
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        QTest::keyClick(&window, Qt::Key_Space); // pause
+        QVERIFY(pipeline.isPaused());
+        QTest::qWait(400);
+        const long long paused = window.framesShown();
+        QTest::qWait(400);
+        QCOMPARE(window.framesShown(), paused);
+        QTest::keyClick(&window, Qt::Key_Right); // one more frame
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() == paused + 1, 5000);
+        QTest::keyClick(&window, Qt::Key_Space); // play again
+        QVERIFY(!pipeline.isPaused());
+        pipeline.stop();
+    }
+
+    void layoutAndSettingsAreRestored()
+    {
+        {
+            Pipeline pipeline;
+            MainWindow window(pipeline, Settings{});
+            window.findChild<QAction *>(QStringLiteral("stackAction"))->trigger(); // the operator's choice
+            const bool stacked = window.isStacked();
+            QSettings().setValue(QStringLiteral("test/stacked"), stacked);
+            Settings s = window.settings();
+            s.decision.rate = 0.33;
+            window.applySettings(s);
+            window.close();
+        }
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        QCOMPARE(window.isStacked(), QSettings().value(QStringLiteral("test/stacked")).toBool());
+        QVERIFY(QSettings().value(QStringLiteral("session/settings")).toString().contains(QLatin1String("0.33")));
+    }
+
+    void fitsA1024x768Screen()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        QVERIFY2(window.minimumSizeHint().width() <= 1024 && window.minimumSizeHint().height() <= 740,
+                 qPrintable(QStringLiteral("%1x%2").arg(window.minimumSizeHint().width()).arg(window.minimumSizeHint().height())));
     }
 };
 

@@ -3,6 +3,7 @@
 #include "core/FrameReport.h"
 
 #include <QImage>
+#include <QPainter>
 #include <QTransform>
 #include <QWidget>
 
@@ -12,24 +13,39 @@ namespace stereoavoid {
 
 // Paints an image with the three decision windows over it (boundaries, labels, the blind band,
 // pixels above T), under one image-to-widget transform.
-class DisparityView : public QWidget
+class WindowOverlayView : public QWidget
 {
     Q_OBJECT
 
 public:
-    explicit DisparityView(QWidget *parent = nullptr);
+    explicit WindowOverlayView(QWidget *parent = nullptr);
 
     void setFrame(const QImage &image, const FrameReport &report);
     void setAboveMask(const QImage &mask); // Format_Alpha8, image size; empty to hide
+    void setTitle(const QString &title);
+    void setShowStatistics(bool show); // per-window labels: mean, count above T
+    // The shared cursor, in image pixels; (-1, -1) hides it.
+    void setCursorPosition(QPoint imagePixel);
 
     // Image pixel -> widget pixel, as used for painting.
     QTransform imageToWidget() const;
     QSize sizeHint() const override;
 
+signals:
+    // The image pixel under the mouse, (-1, -1) when it leaves the image.
+    void cursorMoved(QPoint imagePixel);
+
 protected:
     void paintEvent(QPaintEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void leaveEvent(QEvent *event) override;
 
 private:
+    void drawTitle(QPainter &painter);
+
+    QString m_title;
+    bool m_showStatistics = true;
+    QPoint m_cursor{-1, -1};
     QImage m_image;
     QImage m_aboveTint;
     std::optional<FrameReport> m_report;

@@ -1,8 +1,9 @@
-#include "ui/DisparityView.h"
+#include "ui/WindowOverlayView.h"
 
 #include "ui/DirectionStyle.h"
 
 #include <QPainter>
+#include <QMouseEvent>
 #include <QPaintEvent>
 
 #include <algorithm>
@@ -10,21 +11,56 @@
 
 namespace stereoavoid {
 
-DisparityView::DisparityView(QWidget *parent)
+WindowOverlayView::WindowOverlayView(QWidget *parent)
     : QWidget(parent)
 {
-    setMinimumSize(240, 180);
+    setMinimumSize(200, 150);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    setMouseTracking(true);
 }
 
-void DisparityView::setFrame(const QImage &image, const FrameReport &report)
+void WindowOverlayView::setTitle(const QString &title)
+{
+    m_title = title;
+    update();
+}
+
+void WindowOverlayView::setShowStatistics(bool show)
+{
+    m_showStatistics = show;
+    update();
+}
+
+void WindowOverlayView::setCursorPosition(QPoint imagePixel)
+{
+    if (imagePixel == m_cursor)
+        return;
+    m_cursor = imagePixel;
+    update();
+}
+
+void WindowOverlayView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (m_image.isNull())
+        return;
+    const QPointF p = imageToWidget().inverted().map(event->position());
+    const QPoint pixel(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+    emit cursorMoved(m_image.rect().contains(pixel) ? pixel : QPoint(-1, -1));
+}
+
+void WindowOverlayView::leaveEvent(QEvent *)
+{
+    emit cursorMoved(QPoint(-1, -1));
+}
+
+void WindowOverlayView::setFrame(const QImage &image, const FrameReport &report)
 {
     m_image = image;
     m_report = report;
     update();
 }
 
-void DisparityView::setAboveMask(const QImage &mask)
+void WindowOverlayView::setAboveMask(const QImage &mask)
 {
     m_aboveTint = QImage();
     if (!mask.isNull()) {
@@ -37,12 +73,12 @@ void DisparityView::setAboveMask(const QImage &mask)
     update();
 }
 
-QSize DisparityView::sizeHint() const
+QSize WindowOverlayView::sizeHint() const
 {
     return m_image.isNull() ? QSize(640, 480) : m_image.size();
 }
 
-QTransform DisparityView::imageToWidget() const
+QTransform WindowOverlayView::imageToWidget() const
 {
     if (m_image.isNull())
         return {};
@@ -52,7 +88,7 @@ QTransform DisparityView::imageToWidget() const
     return QTransform(scale, 0, 0, scale, dx, dy);
 }
 
-void DisparityView::paintEvent(QPaintEvent *)
+void WindowOverlayView::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
     painter.fillRect(rect(), palette().color(QPalette::Window).darker(150));
@@ -67,8 +103,18 @@ void DisparityView::paintEvent(QPaintEvent *)
         painter.drawImage(0, 0, m_aboveTint);
         painter.setOpacity(1.0);
     }
-    if (!m_report)
+    if (m_cursor.x() >= 0) {
+        QPen cross(QColor(255, 255, 255, 220), 1.0);
+        cross.setCosmetic(true);
+        painter.setPen(cross);
+        painter.drawLine(QPointF(m_cursor.x() + 0.5, 0), QPointF(m_cursor.x() + 0.5, m_image.height()));
+        painter.drawLine(QPointF(0, m_cursor.y() + 0.5), QPointF(m_image.width(), m_cursor.y() + 0.5));
+    }
+    if (!m_report) {
+        painter.resetTransform();
+        drawTitle(painter);
         return;
+    }
 
     const FrameStats &stats = m_report->decision.stats;
     const int top = stats.rows.top;
@@ -79,9 +125,7 @@ void DisparityView::paintEvent(QPaintEvent *)
     painter.fillRect(QRectF(0, bottom, m_image.width(), m_image.height() - bottom), QColor(0, 0, 0, 140));
 
     // Blind band: hatched.
-    int blindColumns = 0;
-    for (const WindowStats &w : stats.windows)
-        blindColumns += static_cast<int>(stats.rows.count() > 0 ? w.blind / stats.rows.count() : 0);
+    const int blindColumns = stats.blindColumns;
     if (blindColumns > 0) {
         QBrush hatch(QColor(255, 255, 255, 110), Qt::BDiagPattern);
         hatch.setTransform(transform.inverted());
@@ -101,6 +145,9 @@ void DisparityView::paintEvent(QPaintEvent *)
 
     // Labels in widget pixels so that text keeps its size at any zoom.
     painter.resetTransform();
+    drawTitle(painter);
+    if (!m_showStatistics)
+        return;
     QFont font = painter.font();
     font.setBold(true);
     painter.setFont(font);
@@ -109,16 +156,31 @@ void DisparityView::paintEvent(QPaintEvent *)
         const WindowStats &w = stats.windows[k];
         const WindowSummary &s = m_report->decision.summaries[k];
         const QRectF box = transform.mapRect(QRectF(w.x, top, w.width, bottom - top));
-        const QString mean = std::isfinite(s.mean) ? QString::number(s.mean, 'f', 1) : QStringLiteral("n/a");
-        const QString label = QStringLiteral("%1\nmean %2 px\n> T: %3 (%4 %)")
-                                  .arg(QString::fromLatin1(windowName(k).data()), mean)
-                                  .arg(w.above)
-                                  .arg(100.0 * s.fraction, 0, 'f', 1);
-        const QRectF textBox(box.left() + 6, box.top() + 6, box.width() - 12, metrics.height() * 3 + 4);
+        // Two short lines that fit a narrow window: the mean and the fraction above T.
+        const QString mean = std::isfinite(s.mean) ? QString::number(s.mean, 'f', 1) + QStringLiteral(" px")
+                                                   : QStringLiteral("unknown");
+        const QStringList lines{QString::fromLatin1(windowName(k).data()) + QStringLiteral("  ") + mean,
+                                QStringLiteral("> T %1 %").arg(100.0 * s.fraction, 0, 'f', 1)};
+        const QString label = lines.join(QLatin1Char('\n'));
+        const double textWidth = std::max(metrics.horizontalAdvance(lines[0]), metrics.horizontalAdvance(lines[1]));
+        if (textWidth + 12 > box.width())
+            continue; // too small to be read: the statistics panel has the numbers
+        const QRectF textBox(box.left() + 6, box.top() + 6, textWidth + 2, metrics.height() * 2 + 2);
         painter.fillRect(textBox.adjusted(-3, -2, 3, 2), QColor(0, 0, 0, 150));
         painter.setPen(Qt::white);
         painter.drawText(textBox, Qt::AlignLeft | Qt::AlignTop, label);
     }
+}
+
+void WindowOverlayView::drawTitle(QPainter &painter)
+{
+    if (m_title.isEmpty())
+        return;
+    const QFontMetrics metrics(painter.font());
+    const QRect box(4, height() - metrics.height() - 8, metrics.horizontalAdvance(m_title) + 12, metrics.height() + 4);
+    painter.fillRect(box, QColor(0, 0, 0, 160));
+    painter.setPen(Qt::white);
+    painter.drawText(box, Qt::AlignCenter, m_title);
 }
 
 } // namespace stereoavoid

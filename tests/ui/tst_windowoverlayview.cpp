@@ -2,7 +2,7 @@
 #include "core/Decision.h"
 #include "ui/DirectionStyle.h"
 #include "ui/DisparityColorizer.h"
-#include "ui/DisparityView.h"
+#include "ui/WindowOverlayView.h"
 
 #include <QTest>
 
@@ -21,7 +21,7 @@ bool isBright(QColor c) { return c.red() > 180 && c.green() > 180 && c.blue() > 
 
 } // namespace
 
-class TestDisparityView : public QObject
+class TestWindowOverlayView : public QObject
 {
     Q_OBJECT
 
@@ -33,7 +33,7 @@ private slots:
         QImage black(300, 120, QImage::Format_RGB32);
         black.fill(Qt::black);
 
-        DisparityView view;
+        WindowOverlayView view;
         view.resize(600, 240); // exactly twice the image: image pixel x -> widget 2x
         view.setFrame(black, reportFor(map));
         const QImage shot = view.grab().toImage();
@@ -59,7 +59,7 @@ private slots:
         map.blindColumns = 150;
         QImage black(300, 120, QImage::Format_RGB32);
         black.fill(Qt::black);
-        DisparityView view;
+        WindowOverlayView view;
         view.resize(300, 120);
         view.setFrame(black, reportFor(map));
         const QImage shot = view.grab().toImage();
@@ -95,5 +95,5 @@ private slots:
     }
 };
 
-QTEST_MAIN(TestDisparityView)
-#include "tst_disparityview.moc"
+QTEST_MAIN(TestWindowOverlayView)
+#include "tst_windowoverlayview.moc"

@@ -1,0 +1,41 @@
+#include "app/GuiStart.h"
+
+#include "core/pipeline/Pipeline.h"
+#include "ui/MainWindow.h"
+#include "ui/SourcePanel.h"
+
+namespace stereoavoid {
+
+std::expected<void, std::string> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                             bool everyFrame)
+{
+    if (options.calibrationFile && !window.loadCalibration(*options.calibrationFile))
+        return std::unexpected(options.calibrationFile->toStdString() + ": the calibration cannot be used");
+
+    SourceChoice choice;
+    choice.loop = options.loop;
+    choice.framesPerSecond = options.framesPerSecond;
+    if (everyFrame && choice.framesPerSecond < 0.0)
+        choice.framesPerSecond = 0.0; // an offline run takes frames as fast as they are processed
+    if (options.hasPair()) {
+        choice.left = *options.leftFile;
+        choice.right = *options.rightFile;
+    } else {
+        choice.spec = options.sourceSpec.value_or(QStringLiteral("sample"));
+    }
+    if (everyFrame)
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+    if (!window.openSource(choice))
+        return std::unexpected(window.sourcePanel()->lastMessage().toStdString());
+
+    if (options.thresholdMetres) {
+        if (!window.calibration())
+            return std::unexpected(std::string("--threshold in metres needs a calibration (--calibration) to become pixels"));
+        Settings s = window.settings();
+        s.decision.threshold = window.calibration()->disparityAt(*options.thresholdMetres);
+        window.applySettings(s);
+    }
+    return {};
+}
+
+} // namespace stereoavoid

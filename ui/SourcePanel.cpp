@@ -1,0 +1,217 @@
+#include "ui/SourcePanel.h"
+
+#include "ui/FileDialogs.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace stereoavoid {
+
+namespace {
+
+enum Kind { Sample, Camera, UsbCamera, Pair, Folder, Video, Recording };
+
+const char *const kImages = "Images (*.png *.jpg *.jpeg *.pgm *.ppm *.bmp *.tif *.tiff)";
+
+} // namespace
+
+SourcePanel::SourcePanel(QWidget *parent)
+    : QWidget(parent)
+    , m_dialogs(std::make_shared<FileDialogs>())
+{
+    auto *layout = new QVBoxLayout(this);
+    auto *form = new QFormLayout;
+    m_kind = new QComboBox(this);
+    m_kind->setObjectName(QStringLiteral("sourceKind"));
+    m_kind->addItem(tr("Bundled sample (Bumblebee2 scenes)"), Sample);
+    m_kind->addItem(tr("Bumblebee2 camera (IEEE-1394)"), Camera);
+    m_kind->addItem(tr("USB side-by-side stereo camera"), UsbCamera);
+    m_kind->addItem(tr("Stereo pair (two images)"), Pair);
+    m_kind->addItem(tr("Folder of pairs"), Folder);
+    m_kind->addItem(tr("Side-by-side video"), Video);
+    m_kind->addItem(tr("Recording"), Recording);
+    form->addRow(tr("Source"), m_kind);
+
+    m_path = new QLineEdit(this);
+    m_path->setObjectName(QStringLiteral("sourcePath"));
+    m_browse = new QPushButton(tr("Browse..."), this);
+    auto *pathRow = new QHBoxLayout;
+    pathRow->addWidget(m_path, 1);
+    pathRow->addWidget(m_browse);
+    form->addRow(tr("Where"), pathRow);
+
+    m_right = new QLineEdit(this);
+    m_right->setObjectName(QStringLiteral("sourceRight"));
+    m_browseRight = new QPushButton(tr("Browse..."), this);
+    auto *rightRow = new QHBoxLayout;
+    rightRow->addWidget(m_right, 1);
+    rightRow->addWidget(m_browseRight);
+    form->addRow(tr("Right image"), rightRow);
+
+    m_loop = new QCheckBox(tr("Loop"), this);
+    m_fps = new QDoubleSpinBox(this);
+    m_fps->setRange(-1.0, 240.0);
+    m_fps->setSpecialValueText(tr("own pace"));
+    m_fps->setValue(-1.0);
+    m_fps->setSuffix(tr(" fps"));
+    m_fps->setToolTip(tr("Playback rate of files and recordings; 0 plays as fast as frames are processed."));
+    auto *playbackRow = new QHBoxLayout;
+    playbackRow->addWidget(m_loop);
+    playbackRow->addWidget(m_fps, 1);
+    form->addRow(tr("Playback"), playbackRow);
+    layout->addLayout(form);
+
+    m_open = new QPushButton(tr("Open source"), this);
+    m_open->setObjectName(QStringLiteral("openSource"));
+    layout->addWidget(m_open);
+
+    auto *transport = new QHBoxLayout;
+    m_play = new QPushButton(tr("Pause"), this);
+    m_play->setObjectName(QStringLiteral("play"));
+    m_play->setCheckable(true);
+    m_play->setChecked(true);
+    m_play->setToolTip(tr("Play or pause (Space)"));
+    m_step = new QPushButton(tr("Step"), this);
+    m_step->setObjectName(QStringLiteral("step"));
+    m_step->setToolTip(tr("One more frame (Right arrow)"));
+    m_record = new QPushButton(tr("Record"), this);
+    m_record->setObjectName(QStringLiteral("record"));
+    m_record->setCheckable(true);
+    m_record->setToolTip(tr("Record the raw pairs losslessly as a session that can be replayed"));
+    transport->addWidget(m_play);
+    transport->addWidget(m_step);
+    transport->addWidget(m_record);
+    layout->addLayout(transport);
+
+    m_current = new QLabel(this);
+    m_current->setWordWrap(true);
+    m_current->setObjectName(QStringLiteral("currentSource"));
+    m_state = new QLabel(this);
+    m_state->setWordWrap(true);
+    m_state->setObjectName(QStringLiteral("sourceState"));
+    m_state->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_current);
+    layout->addWidget(m_state);
+    layout->addStretch(1);
+
+    connect(m_kind, &QComboBox::currentIndexChanged, this, &SourcePanel::updateFields);
+    connect(m_browse, &QPushButton::clicked, this, [this] {
+        const int kind = m_kind->currentData().toInt();
+        const bool folder = kind == Folder || kind == Recording;
+        browse(m_path, folder, kind == Video ? tr("Videos (*.avi *.mp4 *.mkv *.mov)") : tr(kImages));
+    });
+    connect(m_browseRight, &QPushButton::clicked, this, [this] { browse(m_right, false, tr(kImages)); });
+    connect(m_open, &QPushButton::clicked, this, [this] { emit openRequested(choice()); });
+    connect(m_play, &QPushButton::toggled, this, [this](bool playing) {
+        m_play->setText(playing ? tr("Pause") : tr("Play"));
+        emit playToggled(playing);
+    });
+    connect(m_step, &QPushButton::clicked, this, &SourcePanel::stepRequested);
+    connect(m_record, &QPushButton::toggled, this, &SourcePanel::recordToggled);
+    updateFields();
+}
+
+void SourcePanel::setFileDialogs(std::shared_ptr<FileDialogs> dialogs) { m_dialogs = std::move(dialogs); }
+
+void SourcePanel::updateFields()
+{
+    const int kind = m_kind->currentData().toInt();
+    const bool hasPath = kind != Sample;
+    m_path->setEnabled(hasPath);
+    m_browse->setEnabled(kind == Pair || kind == Folder || kind == Video || kind == Recording);
+    m_right->setEnabled(kind == Pair);
+    m_browseRight->setEnabled(kind == Pair);
+    m_loop->setEnabled(kind == Folder || kind == Video || kind == Recording || kind == Pair);
+    m_fps->setEnabled(kind != Camera && kind != UsbCamera);
+    switch (kind) {
+    case Camera: m_path->setPlaceholderText(tr("GUID (hex), empty: the only Bumblebee2")); break;
+    case UsbCamera: m_path->setPlaceholderText(tr("device number, 0 for /dev/video0")); break;
+    case Pair: m_path->setPlaceholderText(tr("left image")); break;
+    case Folder: m_path->setPlaceholderText(tr("folder with NAME_left/NAME_right, leftNN/rightNN, left/ right/")); break;
+    case Video: m_path->setPlaceholderText(tr("side-by-side video file")); break;
+    case Recording: m_path->setPlaceholderText(tr("folder of a recorded session")); break;
+    default: m_path->setPlaceholderText(QString()); break;
+    }
+}
+
+void SourcePanel::browse(QLineEdit *field, bool folder, const QString &filter)
+{
+    const QString chosen = folder ? m_dialogs->openFolder(this, tr("Choose a folder"))
+                                  : m_dialogs->openFile(this, tr("Choose a file"), filter);
+    if (!chosen.isEmpty())
+        field->setText(chosen);
+}
+
+SourceChoice SourcePanel::choice() const
+{
+    SourceChoice c;
+    c.loop = m_loop->isEnabled() && m_loop->isChecked();
+    c.framesPerSecond = m_fps->isEnabled() ? m_fps->value() : -1.0;
+    const QString path = m_path->text().trimmed();
+    switch (m_kind->currentData().toInt()) {
+    case Sample: c.spec = QStringLiteral("sample"); break;
+    case Camera: c.spec = path.isEmpty() ? QStringLiteral("dc1394") : QStringLiteral("dc1394:") + path; break;
+    case UsbCamera: c.spec = QStringLiteral("v4l2:") + (path.isEmpty() ? QStringLiteral("0") : path); break;
+    case Pair:
+        c.left = path;
+        c.right = m_right->text().trimmed();
+        break;
+    case Folder: c.spec = QStringLiteral("dir:") + path; break;
+    case Video: c.spec = QStringLiteral("video:") + path; break;
+    case Recording: c.spec = QStringLiteral("replay:") + path; break;
+    }
+    return c;
+}
+
+void SourcePanel::setStatus(const SourceStatus &status)
+{
+    QString color;
+    switch (status.state) {
+    case SourceState::Streaming: color = QStringLiteral("#2eb45a"); break;
+    case SourceState::Searching:
+    case SourceState::Reconnecting: color = QStringLiteral("#d89000"); break;
+    case SourceState::Failed: color = QStringLiteral("#dc3232"); break;
+    case SourceState::Closed: color = palette().color(QPalette::PlaceholderText).name(); break;
+    }
+    QString text = QStringLiteral("<b style='color:%1'>%2</b>").arg(color, QLatin1String(toString(status.state).data()));
+    if (!status.message.empty())
+        text += QStringLiteral(": ") + QString::fromStdString(status.message).toHtmlEscaped();
+    m_state->setText(text);
+}
+
+void SourcePanel::setMessage(const QString &message, bool error)
+{
+    m_lastMessage = message;
+    m_state->setText(error ? QStringLiteral("<b style='color:#dc3232'>%1</b>").arg(message.toHtmlEscaped())
+                           : message.toHtmlEscaped());
+}
+
+void SourcePanel::setPlaying(bool playing)
+{
+    const QSignalBlocker blocker(m_play);
+    m_play->setChecked(playing);
+    m_play->setText(playing ? tr("Pause") : tr("Play"));
+}
+
+bool SourcePanel::isPlaying() const { return m_play->isChecked(); }
+
+void SourcePanel::setRecording(bool recording)
+{
+    const QSignalBlocker blocker(m_record);
+    m_record->setChecked(recording);
+    m_record->setText(recording ? tr("Recording...") : tr("Record"));
+}
+
+void SourcePanel::setCurrentSource(const QString &description)
+{
+    m_current->setText(tr("Now: %1").arg(description.toHtmlEscaped()));
+}
+
+} // namespace stereoavoid

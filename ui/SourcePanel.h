@@ -1,0 +1,77 @@
+#pragma once
+
+#include "core/capture/FrameSource.h"
+
+#include <QWidget>
+
+#include <memory>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+
+namespace stereoavoid {
+
+class FileDialogs;
+
+// What the operator asked to open.
+struct SourceChoice {
+    QString spec;         // sample, dc1394[:GUID], v4l2:N, video:FILE, dir:PATH, replay:DIR; empty for a pair
+    QString left, right;  // a pair of image files
+    bool loop = false;
+    double framesPerSecond = -1.0; // < 0: the source's own pace
+};
+
+// Choosing the source (sample, camera, pair, folder, video, recording), playing, pausing,
+// stepping and recording, and the source's state (searching, streaming, reconnecting,
+// failed: why) shown in place, never as a dialog.
+class SourcePanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit SourcePanel(QWidget *parent = nullptr);
+
+    void setFileDialogs(std::shared_ptr<FileDialogs> dialogs);
+    void setStatus(const SourceStatus &status);
+    void setMessage(const QString &message, bool error);
+    void setPlaying(bool playing);
+    void setRecording(bool recording);
+    void setCurrentSource(const QString &description);
+    bool isPlaying() const;
+    QString lastMessage() const { return m_lastMessage; }
+
+    // The choice the panel's fields describe now.
+    SourceChoice choice() const;
+
+signals:
+    void openRequested(const stereoavoid::SourceChoice &choice);
+    void playToggled(bool playing);
+    void stepRequested();
+    void recordToggled(bool recording);
+
+private:
+    void updateFields();
+    void browse(QLineEdit *field, bool folder, const QString &filter);
+
+    std::shared_ptr<FileDialogs> m_dialogs;
+    QComboBox *m_kind = nullptr;
+    QLineEdit *m_path = nullptr;
+    QPushButton *m_browse = nullptr;
+    QLineEdit *m_right = nullptr;
+    QPushButton *m_browseRight = nullptr;
+    QCheckBox *m_loop = nullptr;
+    QDoubleSpinBox *m_fps = nullptr;
+    QPushButton *m_open = nullptr;
+    QPushButton *m_play = nullptr;
+    QPushButton *m_step = nullptr;
+    QPushButton *m_record = nullptr;
+    QLabel *m_current = nullptr;
+    QLabel *m_state = nullptr;
+    QString m_lastMessage;
+};
+
+} // namespace stereoavoid

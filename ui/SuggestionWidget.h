@@ -1,0 +1,40 @@
+#pragma once
+
+#include "core/Decision.h"
+
+#include <QWidget>
+
+namespace stereoavoid {
+
+// The suggestion, large and unmistakable: an arrow or the turn-around sign in its colour, the
+// words under it, and the outcome of every method side by side with the selected one framed.
+class SuggestionWidget : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit SuggestionWidget(QWidget *parent = nullptr);
+
+    void setDecisions(const Decisions &decisions, DecisionMethod selected);
+    // No suggestion to give (no frame yet, the source failed): the symbol turns grey with why.
+    void setUnavailable(const QString &why);
+
+    Direction suggestion() const { return m_decisions.of(m_selected); }
+    bool isAvailable() const { return m_available; }
+    QSize sizeHint() const override { return {260, 230}; }
+    QSize minimumSizeHint() const override { return {180, 160}; }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+
+private:
+    Decisions m_decisions;
+    DecisionMethod m_selected = DecisionMethod::Multi;
+    bool m_available = false;
+    QString m_why = QStringLiteral("waiting for the first frame");
+};
+
+// Draws the symbol of a direction centred in `box`.
+void paintDirectionSymbol(QPainter &painter, const QRectF &box, Direction direction, const QColor &color);
+
+} // namespace stereoavoid
