@@ -27,7 +27,6 @@
 #include <QJsonDocument>
 #include <QLabel>
 #include <QMenuBar>
-#include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
 #include <QSplitter>
@@ -150,10 +149,7 @@ void MainWindow::buildDocks()
 
     m_parameters = new ParameterPanel(this);
     m_parameters->setObjectName(QStringLiteral("parameterPanel"));
-    auto *scroll = new QScrollArea(this);
-    scroll->setWidget(m_parameters);
-    scroll->setWidgetResizable(true);
-    auto *tuningDock = dock(tr("Tuning"), QStringLiteral("tuningDock"), scroll, this);
+    auto *tuningDock = dock(tr("Tuning"), QStringLiteral("tuningDock"), m_parameters, this); // it scrolls itself
     connect(m_parameters, &ParameterPanel::settingsChanged, this, [this](const Settings &s) { applySettings(s); });
     connect(m_parameters, &ParameterPanel::profileMessage, this,
             [this](const QString &message) { statusBar()->showMessage(message, 8000); });
