@@ -80,6 +80,10 @@ CommandLine::CommandLine()
     m_parser.addOption({QStringLiteral("save-rectified"),
                         QStringLiteral("Save the rectified pair into DIR as NNNNNN_left.png and NNNNNN_right.png."),
                         QStringLiteral("DIR")});
+    m_parser.addOption({QStringLiteral("report"),
+                        QStringLiteral("Write one row per frame into FILE.csv or FILE.jsonl: the source, every "
+                                       "window's statistics, the three decisions and the timings."),
+                        QStringLiteral("FILE")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -218,6 +222,12 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     }
 
     m_options.screenshotDir = m_parser.value(QStringLiteral("screenshot"));
+    m_options.reportFile = m_parser.value(QStringLiteral("report"));
+    if (!m_options.reportFile.isEmpty() && !m_options.reportFile.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)
+        && !m_options.reportFile.endsWith(QLatin1String(".jsonl"), Qt::CaseInsensitive)) {
+        m_error = QStringLiteral("--report: '%1' is neither FILE.csv nor FILE.jsonl").arg(m_options.reportFile);
+        return Outcome::BadUsage;
+    }
     if (m_parser.isSet(QStringLiteral("headless")) && m_parser.isSet(QStringLiteral("screenshot"))) {
         m_error = QStringLiteral("--headless and --screenshot are two modes; give one");
         return Outcome::BadUsage;

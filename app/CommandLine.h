@@ -30,6 +30,7 @@ struct RunOptions {
     bool swapLeftRight = false;
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
     QString screenshotDir;  // --screenshot DIR
+    QString reportFile;     // --report FILE.csv or FILE.jsonl
     QString saveDisparity;
     QString saveRectifiedDir;
     QString logRules;

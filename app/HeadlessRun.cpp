@@ -8,6 +8,7 @@
 #include "core/FrameAnalyzer.h"
 #include "core/FrameReport.h"
 #include "core/ParameterTable.h"
+#include "core/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
 
@@ -44,6 +45,16 @@ void printReport(const FrameReport &report, QTextStream &out)
 {
     out << QJsonDocument(toJson(report)).toJson(QJsonDocument::Compact) << '\n';
     out.flush();
+}
+
+std::expected<std::unique_ptr<ReportWriter>, Failure> openReport(const RunOptions &options)
+{
+    if (options.reportFile.isEmpty())
+        return std::unique_ptr<ReportWriter>();
+    auto writer = ReportWriter::open(options.reportFile.toStdString());
+    if (!writer)
+        return std::unexpected(badInput(writer.error()));
+    return std::move(*writer);
 }
 
 // PATH for a single frame; PATH with the frame number before the extension for a sequence.
@@ -99,6 +110,13 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
     result = FrameAnalyzer().decideAgain(result, parameters);
     if (auto failed = saveOutputs(options, result, false))
         return fail(*failed);
+    auto report = openReport(options);
+    if (!report)
+        return fail(report.error());
+    if (*report) {
+        if (auto written = (*report)->write(result.report); !written)
+            return fail(badInput(written.error()));
+    }
     printReport(result.report, out);
     return ExitDone;
 }
@@ -163,6 +181,9 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
             return fail(badInput(started.error()));
     }
 
+    auto report = openReport(options);
+    if (!report)
+        return fail(report.error());
     const bool sequence = options.frames != 1 && !options.hasPair();
     QEventLoop loop;
     int exitCode = ExitDone;
@@ -182,6 +203,10 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
         }
         if (auto failed = saveOutputs(options, result.frame, sequence))
             return finish(fail(*failed));
+        if (*report) {
+            if (auto written = (*report)->write(result.frame.report); !written)
+                return finish(fail(badInput(written.error())));
+        }
         printReport(result.frame.report, out);
         if (options.frames >= 0 && ++done >= options.frames)
             finish(ExitDone);

@@ -2,6 +2,7 @@
 
 #include "app/ExitCode.h"
 #include "app/GuiStart.h"
+#include "core/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 
@@ -30,6 +31,16 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
     if (!QDir().mkpath(options.screenshotDir)) {
         err << "stereo-avoid: " << options.screenshotDir << ": cannot create the folder" << Qt::endl;
         return ExitBadInput;
+    }
+
+    std::unique_ptr<ReportWriter> report;
+    if (!options.reportFile.isEmpty()) {
+        auto opened = ReportWriter::open(options.reportFile.toStdString());
+        if (!opened) {
+            err << "stereo-avoid: " << QString::fromStdString(opened.error()) << Qt::endl;
+            return ExitBadInput;
+        }
+        report = std::move(*opened);
     }
 
     Pipeline pipeline;
@@ -63,6 +74,12 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         if (!window.grab().save(path)) {
             err << "stereo-avoid: " << path << ": cannot be written" << Qt::endl;
             return finish(ExitBadInput);
+        }
+        if (report) {
+            if (auto written = report->write(result.frame.report); !written) {
+                err << "stereo-avoid: " << QString::fromStdString(written.error()) << Qt::endl;
+                return finish(ExitBadInput);
+            }
         }
         out << path << '\n';
         out.flush();

@@ -4,6 +4,8 @@
 #include <QJsonObject>
 #include <QDir>
 #include <QFile>
+#include <QImage>
+#include <QSet>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -235,6 +237,69 @@ private slots:
         QVERIFY(std::abs(calibration["threshold_m"].toDouble() - 1.0) < 1e-9);
     }
 
+    void reportsEqualTheHeadlessJson()
+    {
+        const QString jsonl = m_dir.filePath(QStringLiteral("run.jsonl"));
+        const QString csv = m_dir.filePath(QStringLiteral("run.csv"));
+        const QStringList common{"--headless", "--source", "dir:" + kBumblebee, "--calibration", kBumblebee + "stereo.yaml"};
+        const Run a = run(common + QStringList{"--report", jsonl});
+        const Run b = run(common + QStringList{"--report", csv});
+        QVERIFY2(a.exitCode == 0 && b.exitCode == 0, a.err.constData());
+        QFile j(jsonl), c(csv);
+        QVERIFY(j.open(QIODevice::ReadOnly) && c.open(QIODevice::ReadOnly));
+        QCOMPARE(j.readAll(), a.out); // the same objects, line for line
+        const QList<QByteArray> stdoutLines = b.out.trimmed().split('\n');
+        const QList<QByteArray> rows = c.readAll().trimmed().split('\n');
+        QCOMPARE(rows.size(), stdoutLines.size() + 1); // a header, then one row per frame
+        const QList<QByteArray> header = rows[0].split(',');
+        for (int i = 0; i < stdoutLines.size(); ++i) {
+            const QJsonObject o = QJsonDocument::fromJson(stdoutLines[i]).object();
+            const QList<QByteArray> row = rows[i + 1].split(',');
+            QCOMPARE(row.size(), header.size());
+            const auto cell = [&](const char *name) { return QString::fromUtf8(row[header.indexOf(name)]); };
+            QCOMPARE(cell("frame").toInt(), o["frame"].toInt());
+            QCOMPARE(cell("decision"), o["decision"].toString());
+            QCOMPARE(cell("decision_mean"), o["decisions"].toObject()["mean"].toString());
+            const QJsonArray w = o["windows"].toArray();
+            QCOMPARE(cell("center_valid").toLongLong(), w[1].toObject()["valid"].toInteger());
+            QCOMPARE(cell("right_above").toLongLong(), w[2].toObject()["above"].toInteger());
+            QVERIFY(std::abs(cell("right_mean").toDouble() - w[2].toObject()["mean"].toDouble()) < 1e-6);
+            QVERIFY(std::abs(cell("center_fraction").toDouble() - w[1].toObject()["fraction"].toDouble()) < 1e-9);
+        }
+    }
+
+    void offscreenScreenshots()
+    {
+        const QString dir = m_dir.filePath(QStringLiteral("shots"));
+        QProcess process;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        env.remove(QStringLiteral("DISPLAY"));
+        process.setProcessEnvironment(env);
+        process.start(QStringLiteral(STEREOAVOID_EXECUTABLE), {"--screenshot", dir, "--frames", "3"});
+        QVERIFY(process.waitForFinished(60000));
+        QCOMPARE(process.exitCode(), 0);
+        const QStringList shots = QDir(dir).entryList({"*.png"}, QDir::Files, QDir::Name);
+        QCOMPARE(shots, (QStringList{"000000_chair01_left.png", "000001_garden01_left.png", "000002_lantern01_left.png"}));
+        for (const QString &name : shots) {
+            const QImage image(QDir(dir).filePath(name));
+            QCOMPARE(image.size(), QSize(1280, 800)); // the window's size
+            // Not blank: many colours (images, the colour bar, overlays), and the suggestion's green or orange.
+            QSet<QRgb> colours;
+            bool suggestionColour = false;
+            for (int y = 0; y < image.height(); y += 4) {
+                for (int x = 0; x < image.width(); x += 4) {
+                    const QColor c = image.pixelColor(x, y);
+                    colours.insert(c.rgb());
+                    suggestionColour = suggestionColour || c == QColor(46, 180, 90) || c == QColor(240, 170, 30)
+                        || c == QColor(220, 50, 50);
+                }
+            }
+            QVERIFY2(colours.size() > 500, qPrintable(QString::number(colours.size())));
+            QVERIFY(suggestionColour);
+        }
+    }
+
     void helpAndVersion()
     {
         const Run help = run({"--help"});
@@ -365,5 +430,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestCli)
+QTEST_MAIN(TestCli)
 #include "tst_cli.moc"
