@@ -3,6 +3,7 @@ add_library(stereoavoid_app STATIC
     CommandLine.h CommandLine.cpp
     ExitCode.h
     HeadlessRun.h HeadlessRun.cpp
+    SweepOutput.h SweepOutput.cpp
 )
 target_link_libraries(stereoavoid_app
     PUBLIC StereoAvoid::Core

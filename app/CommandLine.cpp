@@ -84,6 +84,12 @@ CommandLine::CommandLine()
                         QStringLiteral("Write one row per frame into FILE.csv or FILE.jsonl: the source, every "
                                        "window's statistics, the three decisions and the timings."),
                         QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("sweep"),
+                        QStringLiteral("Decide every frame again for each value of a decision parameter: "
+                                       "threshold=FROM:TO:STEP, rate=FROM:TO:STEP, method=A,B,... or invalid=A,B "
+                                       "(repeatable: every combination). Writes a CSV per setting and frame, a "
+                                       "summary CSV and a PNG plot next to --report (default sweep.csv)."),
+                        QStringLiteral("NAME=VALUES")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -221,6 +227,14 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         return Outcome::BadUsage;
     }
 
+    for (const QString &text : m_parser.values(QStringLiteral("sweep"))) {
+        auto axis = parseSweepAxis(text.toStdString());
+        if (!axis) {
+            m_error = QString::fromStdString(axis.error());
+            return Outcome::BadUsage;
+        }
+        m_options.sweeps.push_back(std::move(*axis));
+    }
     m_options.screenshotDir = m_parser.value(QStringLiteral("screenshot"));
     m_options.reportFile = m_parser.value(QStringLiteral("report"));
     if (!m_options.reportFile.isEmpty() && !m_options.reportFile.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)
@@ -236,7 +250,11 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         m_error = QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless");
         return Outcome::BadUsage;
     }
-    m_options.mode = m_parser.isSet(QStringLiteral("headless"))     ? RunOptions::Mode::Headless
+    if (!m_options.sweeps.empty() && m_parser.isSet(QStringLiteral("screenshot"))) {
+        m_error = QStringLiteral("--sweep runs without a window; it cannot be combined with --screenshot");
+        return Outcome::BadUsage;
+    }
+    m_options.mode = m_parser.isSet(QStringLiteral("headless")) || !m_options.sweeps.empty() ? RunOptions::Mode::Headless
                      : m_parser.isSet(QStringLiteral("screenshot")) ? RunOptions::Mode::Screenshot
                                                                     : RunOptions::Mode::Gui;
     m_options.logRules = m_parser.value(QStringLiteral("log-rules"));

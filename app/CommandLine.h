@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/ParameterSweep.h"
 #include "core/Settings.h"
 
 #include <QCommandLineParser>
@@ -31,6 +32,7 @@ struct RunOptions {
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
     QString screenshotDir;  // --screenshot DIR
     QString reportFile;     // --report FILE.csv or FILE.jsonl
+    std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
     QString saveDisparity;
     QString saveRectifiedDir;
     QString logRules;

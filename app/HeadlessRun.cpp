@@ -49,7 +49,7 @@ void printReport(const FrameReport &report, QTextStream &out)
 
 std::expected<std::unique_ptr<ReportWriter>, Failure> openReport(const RunOptions &options)
 {
-    if (options.reportFile.isEmpty())
+    if (options.reportFile.isEmpty() || !options.sweeps.empty()) // a sweep names its own files after it
         return std::unique_ptr<ReportWriter>();
     auto writer = ReportWriter::open(options.reportFile.toStdString());
     if (!writer)
@@ -90,7 +90,32 @@ std::optional<Failure> saveOutputs(const RunOptions &options, const FrameResult 
     return std::nullopt;
 }
 
-int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &err)
+std::expected<std::unique_ptr<SweepOutput>, Failure> openSweep(const RunOptions &options,
+                                                               const SweepOutput::PlotWriter &plot)
+{
+    if (options.sweeps.empty())
+        return std::unique_ptr<SweepOutput>();
+    auto settings = expandSweep(options.settings, options.sweeps);
+    if (!settings)
+        return std::unexpected(Failure{ExitBadUsage, QString::fromStdString(settings.error())});
+    auto output = SweepOutput::open(options.reportFile, std::move(*settings), plot);
+    if (!output)
+        return std::unexpected(badInput(output.error()));
+    return std::move(*output);
+}
+
+std::optional<Failure> finishSweep(SweepOutput &sweep, QTextStream &out)
+{
+    QStringList lines;
+    if (auto finished = sweep.finish(&lines); !finished)
+        return badInput(finished.error());
+    for (const QString &line : lines)
+        out << line << '\n';
+    out.flush();
+    return std::nullopt;
+}
+
+int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &err, const SweepOutput::PlotWriter &plot)
 {
     const auto fail = [&err](const Failure &f) {
         err << "stereo-avoid: " << f.message << Qt::endl;
@@ -110,6 +135,16 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
     result = FrameAnalyzer().decideAgain(result, parameters);
     if (auto failed = saveOutputs(options, result, false))
         return fail(*failed);
+    auto sweep = openSweep(options, plot);
+    if (!sweep)
+        return fail(sweep.error());
+    if (*sweep) {
+        if (auto added = (*sweep)->add(result); !added)
+            return fail(badInput(added.error()));
+        if (auto failed = finishSweep(**sweep, out))
+            return fail(*failed);
+        return ExitDone;
+    }
     auto report = openReport(options);
     if (!report)
         return fail(report.error());
@@ -123,14 +158,14 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
 
 } // namespace
 
-int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
+int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, const SweepOutput::PlotWriter &plot)
 {
     const auto fail = [&err](const Failure &f) {
         err << "stereo-avoid: " << f.message << Qt::endl;
         return f.exitCode;
     };
     if (options.disparityFile)
-        return runOnDisparityMap(options, out, err);
+        return runOnDisparityMap(options, out, err, plot);
 
     SourceOptions sourceOptions;
     sourceOptions.loop = options.loop;
@@ -184,6 +219,9 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
     auto report = openReport(options);
     if (!report)
         return fail(report.error());
+    auto sweep = openSweep(options, plot);
+    if (!sweep)
+        return fail(sweep.error());
     const bool sequence = options.frames != 1 && !options.hasPair();
     QEventLoop loop;
     int exitCode = ExitDone;
@@ -203,11 +241,16 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
         }
         if (auto failed = saveOutputs(options, result.frame, sequence))
             return finish(fail(*failed));
-        if (*report) {
-            if (auto written = (*report)->write(result.frame.report); !written)
-                return finish(fail(badInput(written.error())));
+        if (*sweep) {
+            if (auto added = (*sweep)->add(result.frame); !added)
+                return finish(fail(badInput(added.error())));
+        } else {
+            if (*report) {
+                if (auto written = (*report)->write(result.frame.report); !written)
+                    return finish(fail(badInput(written.error())));
+            }
+            printReport(result.frame.report, out);
         }
-        printReport(result.frame.report, out);
         if (options.frames >= 0 && ++done >= options.frames)
             finish(ExitDone);
     });
@@ -232,6 +275,10 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err)
     pipeline.start();
     loop.exec();
     pipeline.stop();
+    if (exitCode == ExitDone && *sweep) {
+        if (auto failed = finishSweep(**sweep, out))
+            return fail(*failed);
+    }
     return exitCode;
 }
 

@@ -8,10 +8,12 @@
 #include "core/SettingsJson.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
+#include "ui/SweepPlot.h"
 #include "ui/UiSettings.h"
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
@@ -97,6 +99,16 @@ int main(int argc, char **argv)
     if (!options.logRules.isEmpty())
         QLoggingCategory::setFilterRules(QString(options.logRules).replace(QLatin1Char(';'), QLatin1Char('\n')));
 
+    // A sweep draws its plot, which needs fonts but never a display.
+    if (!options.sweeps.empty()) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        const QGuiApplication app(argc, argv);
+        setApplicationInfo();
+        return runHeadless(options, out, err, [](const std::vector<SweepCount> &counts, const QString &title, const QString &path) {
+            return renderSweepPlot(counts, title).save(path);
+        });
+    }
     // Headless runs never touch a display, so they create no GUI application at all.
     if (options.mode == RunOptions::Mode::Headless) {
         const QCoreApplication app(argc, argv);

@@ -25,6 +25,7 @@ add_library(stereoavoid_core STATIC
     ParameterTable.h ParameterTable.cpp
     FrameReport.h FrameReport.cpp
     ReportWriter.h ReportWriter.cpp
+    ParameterSweep.h ParameterSweep.cpp
     Logging.h Logging.cpp
     BundledSample.h BundledSample.cpp
     StereoCalibration.h StereoCalibration.cpp
@@ -43,8 +44,6 @@ add_library(stereoavoid_core STATIC
     capture/LibDc1394Bus.h capture/LibDc1394Bus.cpp
     capture/BumblebeeImage.h capture/BumblebeeImage.cpp
     capture/Bumblebee2Camera.h capture/Bumblebee2Camera.cpp
-    StereoCalibrator.h StereoCalibrator.cpp
-    TriclopsCalibration.h TriclopsCalibration.cpp
 )
 add_library(StereoAvoid::Core ALIAS stereoavoid_core)
 

@@ -2,6 +2,7 @@
 add_library(stereoavoid_ui STATIC
     DirectionStyle.h DirectionStyle.cpp
     ImageConversion.h ImageConversion.cpp
+    SweepPlot.h SweepPlot.cpp
     SuggestionWidget.h SuggestionWidget.cpp
     WindowStatsPanel.h WindowStatsPanel.cpp
     SourcePanel.h SourcePanel.cpp

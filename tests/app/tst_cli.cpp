@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QMap>
 #include <QSet>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -300,6 +301,37 @@ private slots:
         }
     }
 
+    void sweepOverThreeSettings()
+    {
+        const QString base = m_dir.filePath(QStringLiteral("t-sweep.csv"));
+        const QStringList folder{"--source", "dir:" + kBumblebee, "--calibration", kBumblebee + "stereo.yaml"};
+        const Run sweep = run(folder + QStringList{"--sweep", "threshold=30:50:10", "--invalid", "exclude", "--report", base});
+        QVERIFY2(sweep.exitCode == 0, sweep.err.constData());
+        const QList<QByteArray> summary = sweep.out.trimmed().split('\n');
+        QCOMPARE(summary.size(), 3);
+        for (int i = 0; i < 3; ++i) {
+            const int t = 30 + 10 * i;
+            // The same as three separate runs at each T.
+            const Run single = run(QStringList{"--headless"} + folder
+                                   + QStringList{"--threshold", QString::number(t), "--invalid", "exclude"});
+            QVERIFY(single.exitCode == 0);
+            QMap<QString, int> expected;
+            for (const QByteArray &line : single.out.trimmed().split('\n'))
+                ++expected[QJsonDocument::fromJson(line).object()["decision"].toString()];
+            const QJsonObject row = QJsonDocument::fromJson(summary[i]).object();
+            QCOMPARE(row["setting"].toString(), QStringLiteral("threshold=%1").arg(t));
+            QCOMPARE(row["frames"].toInt(), 5);
+            for (const char *d : {"forward", "left", "right", "rotate"})
+                QCOMPARE(row[QLatin1String(d)].toInt(), expected.value(QLatin1String(d)));
+        }
+        QFile rows(m_dir.filePath(QStringLiteral("t-sweep.csv")));
+        QVERIFY(rows.open(QIODevice::ReadOnly));
+        QCOMPARE(rows.readAll().trimmed().split('\n').size(), 1 + 3 * 5); // a row per setting and frame
+        QVERIFY(QFile::exists(m_dir.filePath(QStringLiteral("t-sweep-summary.csv"))));
+        const QImage plot(m_dir.filePath(QStringLiteral("t-sweep-summary.png")));
+        QVERIFY(!plot.isNull() && plot.width() >= 800);
+    }
+
     void helpAndVersion()
     {
         const Run help = run({"--help"});
@@ -343,10 +375,13 @@ private slots:
         QTest::newRow("block too small for block matching") << QStringList{"--headless", "--block-size", "3"}
                                                             << "--block-size: 3 is too small for block matching";
         QTest::newRow("even block") << QStringList{"--headless", "--block-size", "8"} << "--block-size: 8 is not odd";
-        QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: bm or sgbm";
+        QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: bm, sgbm";
         QTest::newRow("unknown source") << QStringList{"--headless", "--source", "webcam"} << "is not a source; allowed";
         QTest::newRow("zero frames") << QStringList{"--headless", "--frames", "0"} << "--frames: '0'";
         QTest::newRow("negative fps") << QStringList{"--headless", "--fps", "-2"} << "--fps: '-2' is out of range";
+        QTest::newRow("sweeping a matcher parameter") << QStringList{"--sweep", "block-size=5:15:2"} << "cannot be swept";
+        QTest::newRow("sweep with a bad range") << QStringList{"--sweep", "threshold=90:40:10"} << "FROM <= TO";
+        QTest::newRow("report of an unknown kind") << QStringList{"--headless", "--report", "run.txt"} << "neither FILE.csv nor FILE.jsonl";
         QTest::newRow("bad option without --headless needs no display")
             << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
     }

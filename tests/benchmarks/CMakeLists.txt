@@ -8,3 +8,4 @@ target_compile_definitions(bench_stereo PRIVATE STEREOAVOID_SOURCE_DIR="${PROJEC
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
 target_compile_definitions(bench_pipeline PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
