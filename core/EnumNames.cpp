@@ -49,9 +49,10 @@ constexpr std::array<std::pair<InvalidPolicy, std::string_view>, 3> kPolicies{{
     {InvalidPolicy::Obstacle, "obstacle"},
 }};
 
-constexpr std::array<std::pair<MatcherKind, std::string_view>, 2> kMatchers{{
+constexpr std::array<std::pair<MatcherKind, std::string_view>, 3> kMatchers{{
     {MatcherKind::BlockMatching, "bm"},
     {MatcherKind::SemiGlobal, "sgbm"},
+    {MatcherKind::Sad, "sad"},
 }};
 
 constexpr std::array<std::pair<PreFilter, std::string_view>, 2> kPreFilters{{

@@ -23,7 +23,7 @@ MatcherParameters MatcherParameters::defaultsFor(MatcherKind kind)
 
 std::expected<void, std::string> MatcherParameters::validate() const
 {
-    if (kind == MatcherKind::BlockMatching && blockSize < 5)
+    if ((kind == MatcherKind::BlockMatching || kind == MatcherKind::Sad) && blockSize < 5)
         return std::unexpected("--block-size: " + std::to_string(blockSize)
                                + " is too small for block matching; allowed: an odd number from 5 to 255");
     if (kind == MatcherKind::SemiGlobal && p1 > 0 && p2 > 0 && p2 <= p1)

@@ -18,7 +18,8 @@ struct SearchRange {
     bool operator==(const SearchRange &) const = default;
 };
 
-enum class MatcherKind { BlockMatching, SemiGlobal };
+// Sad: our own SAD block matcher (SadBlockMatcher), StereoBM's rules without its blind band.
+enum class MatcherKind { BlockMatching, SemiGlobal, Sad };
 enum class PreFilter { NormalizedResponse, XSobel };
 enum class SemiGlobalMode { Sgbm, FullDp, Sgbm3Way, Hh4 };
 

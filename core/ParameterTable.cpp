@@ -131,11 +131,13 @@ std::vector<ParameterSpec> makeTable()
 
     // Stereo matching (OpenCV StereoBM / StereoSGBM, with their meanings).
     {
-        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"bm", "sgbm"},
+        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"bm", "sgbm", "sad"},
                                     "bm: SAD block matching (the paper's method, OpenCV StereoBM); sgbm: "
-                                    "semi-global matching (OpenCV StereoSGBM). Choosing a matcher loads its own "
-                                    "defaults (block 15 for bm; block 3, pre-filter cap 63, uniqueness 10 for "
-                                    "sgbm); the search range is kept",
+                                    "semi-global matching (OpenCV StereoSGBM); sad: our SAD block matcher with "
+                                    "bm's parameters but no blind band (column x searches every d up to x - "
+                                    "block / 2). Choosing a matcher loads its own defaults (block 15 for bm and "
+                                    "sad; block 3, pre-filter cap 63, uniqueness 10 for sgbm); the search range "
+                                    "is kept",
                                     [](Settings &s) -> auto & { return s.matcher.kind; }, matcherKindFromString);
         p.write = [](Settings &s, const ParameterValue &v) {
             const SearchRange range = s.matcher.range;

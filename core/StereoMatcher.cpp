@@ -63,6 +63,10 @@ std::expected<void, std::string> StereoMatcher::setParameters(const MatcherParam
 {
     if (auto valid = parameters.validate(); !valid)
         return valid;
+    if (parameters.kind == MatcherKind::Sad) {
+        if (auto valid = m_sad.setParameters(parameters); !valid)
+            return valid;
+    }
     m_parameters = parameters;
     applyToOpenCv(m_sgbmChannels > 0 ? m_sgbmChannels : 1);
     return {};
@@ -110,6 +114,12 @@ std::expected<DisparityMap, std::string> StereoMatcher::compute(const cv::Mat &l
     if (m_parameters.blockSize > std::min(left.cols, left.rows))
         return std::unexpected("--block-size: " + std::to_string(m_parameters.blockSize)
                                + " is larger than the " + sizeText(left) + " images");
+
+    if (m_parameters.kind == MatcherKind::Sad) {
+        auto map = m_sad.compute(left, right);
+        m_fixedPoint = m_sad.fixedPointDisparity();
+        return map;
+    }
 
     try {
         if (m_parameters.kind == MatcherKind::BlockMatching) {

@@ -2,6 +2,7 @@
 
 #include "core/DisparityMap.h"
 #include "core/MatcherParameters.h"
+#include "core/SadBlockMatcher.h"
 
 #include <opencv2/calib3d.hpp>
 
@@ -11,8 +12,8 @@
 namespace stereoavoid {
 
 // Dense disparity from a rectified pair with OpenCV's StereoBM (SAD block matching, the paper's
-// method) or StereoSGBM. Each OpenCV matcher is created once and changed through its setters;
-// scratch images are kept between frames.
+// method), StereoSGBM, or our SadBlockMatcher (StereoBM's rules without the blind band). Each
+// matcher is created once and changed through its setters; scratch images are kept between frames.
 class StereoMatcher
 {
 public:
@@ -36,6 +37,7 @@ private:
     MatcherParameters m_parameters;
     cv::Ptr<cv::StereoBM> m_bm;
     cv::Ptr<cv::StereoSGBM> m_sgbm;
+    SadBlockMatcher m_sad;
     int m_sgbmChannels = 0;
     cv::Mat m_greyLeft;
     cv::Mat m_greyRight;

@@ -21,7 +21,9 @@ std::expected<StereoFrame, std::string> StereoProcessor::process(const cv::Mat &
     auto start = std::chrono::steady_clock::now();
     // Block matching works on grey: converting before rectifying remaps a third of the bytes.
     const cv::Mat *left = &rawLeft, *right = &rawRight;
-    if (m_matcher.parameters().kind == MatcherKind::BlockMatching && rawLeft.channels() == 3 && rawRight.channels() == 3) {
+    const MatcherKind kind = m_matcher.parameters().kind;
+    if ((kind == MatcherKind::BlockMatching || kind == MatcherKind::Sad) && rawLeft.channels() == 3
+        && rawRight.channels() == 3) {
         cv::cvtColor(rawLeft, m_greyLeft, cv::COLOR_BGR2GRAY);
         cv::cvtColor(rawRight, m_greyRight, cv::COLOR_BGR2GRAY);
         left = &m_greyLeft;

@@ -9,3 +9,6 @@ add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
 target_compile_definitions(bench_pipeline PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_sad bench_sad.cpp)
+target_link_libraries(bench_sad PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
+target_compile_definitions(bench_sad PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
