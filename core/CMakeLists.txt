@@ -44,6 +44,8 @@ add_library(stereoavoid_core STATIC
     capture/LibDc1394Bus.h capture/LibDc1394Bus.cpp
     capture/BumblebeeImage.h capture/BumblebeeImage.cpp
     capture/Bumblebee2Camera.h capture/Bumblebee2Camera.cpp
+    StereoCalibrator.h StereoCalibrator.cpp
+    TriclopsCalibration.h TriclopsCalibration.cpp
     SadBlockMatcher.h SadBlockMatcher.cpp
     SadBlockBand.h SadBlockKernel.h SadBlockMatcherAvx2.cpp
 )

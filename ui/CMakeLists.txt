@@ -16,6 +16,7 @@ add_library(stereoavoid_ui STATIC
     SuggestionTimeline.h SuggestionTimeline.cpp
     FractionBar.h FractionBar.cpp
     ParameterPanel.h ParameterPanel.cpp
+    CalibrationWizard.h CalibrationWizard.cpp
 )
 add_library(StereoAvoid::Ui ALIAS stereoavoid_ui)
 target_link_libraries(stereoavoid_ui

@@ -10,3 +10,6 @@ target_compile_definitions(tst_calibrationreader PRIVATE STEREOAVOID_TESTS_DATA=
 stereoavoid_add_test(tst_settingsjson SOURCES tst_settingsjson.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_windowhistogram SOURCES tst_windowhistogram.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_profilefile SOURCES tst_profilefile.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_triclopscalibration SOURCES tst_triclopscalibration.cpp LIBRARIES StereoAvoid::Core)
+target_compile_definitions(tst_triclopscalibration PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")

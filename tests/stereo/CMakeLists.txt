@@ -3,5 +3,7 @@ target_compile_definitions(tst_stereomatcher PRIVATE STEREOAVOID_TESTS_DATA="${P
 stereoavoid_add_test(tst_rectifier SOURCES tst_rectifier.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_rectifier PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_stereoprocessor SOURCES tst_stereoprocessor.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_stereocalibrator SOURCES tst_stereocalibrator.cpp LIBRARIES StereoAvoid::Core)
+target_compile_definitions(tst_stereocalibrator PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_sadblockmatcher SOURCES tst_sadblockmatcher.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_sadblockmatcher PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")

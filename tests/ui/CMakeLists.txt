@@ -2,3 +2,5 @@ stereoavoid_add_test(tst_windowoverlayview SOURCES tst_windowoverlayview.cpp LIB
 stereoavoid_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_insightwidgets SOURCES tst_insightwidgets.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES StereoAvoid::Ui)
+stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
+target_compile_definitions(tst_calibrationwizard PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")

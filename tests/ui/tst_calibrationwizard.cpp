@@ -1,0 +1,218 @@
+// The calibration dialog offscreen: the Bumblebee2 chessboard folder through the chooser seam,
+// the pairs listed and judged, a calibration off the GUI thread, its figures and preview, saving
+// and reading back; live pairs; the errors; closing while busy.
+#include "core/CalibrationReader.h"
+#include "ui/CalibrationWizard.h"
+
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+
+using namespace stereoavoid;
+
+namespace {
+
+const QString kBumblebee = STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard";
+const ChessboardSpec kBumblebeeBoard{cv::Size(6, 4), 0.030};
+constexpr int kTimeoutMs = 60000;
+
+template <typename T>
+T *child(const QObject &parent, const char *name)
+{
+    return parent.findChild<T *>(QString::fromLatin1(name));
+}
+
+} // namespace
+
+class TestCalibrationWizard : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void defaults()
+    {
+        CalibrationWizard wizard;
+        QVERIFY(!wizard.isModal());
+        const ChessboardSpec board = wizard.board();
+        QCOMPARE(board.innerCorners, cv::Size(9, 6));
+        QCOMPARE(board.squareMetres, 0.025);
+        QVERIFY(!child<QPushButton>(wizard, "calibrate")->isEnabled());
+        QVERIFY(!child<QPushButton>(wizard, "save")->isEnabled());
+    }
+
+    void folderCalibrateSave()
+    {
+        CalibrationWizard wizard;
+        int folderAsked = 0;
+        QTemporaryDir out;
+        QVERIFY(out.isValid());
+        const QString savePath = out.filePath(QStringLiteral("bumblebee2.yaml"));
+        wizard.setChoosers({[&](QWidget *) {
+                                ++folderAsked;
+                                return kBumblebee;
+                            },
+                            [&](QWidget *) { return savePath; }});
+        wizard.setBoard(kBumblebeeBoard);
+        wizard.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+        QSignalSpy ready(&wizard, &CalibrationWizard::calibrationReady);
+        QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+
+        child<QPushButton>(wizard, "chooseFolder")->click();
+        QCOMPARE(folderAsked, 1);
+        QCOMPARE(wizard.pairCount(), 11);
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+
+        // Every pair listed, with its verdict and its corners drawn on a thumbnail.
+        auto *list = child<QListWidget>(wizard, "pairList");
+        QCOMPARE(list->count(), 11);
+        QCOMPARE(wizard.acceptedCount(), 11);
+        for (int i = 0; i < list->count(); ++i) {
+            const QListWidgetItem *item = list->item(i);
+            QVERIFY2(item->text().contains(QLatin1String("accepted")), qPrintable(item->text()));
+            QVERIFY(item->data(Qt::UserRole).toBool());
+            QVERIFY(!item->icon().isNull());
+        }
+        // Pair 11 shows the board in opposite corner orders: reversed, and said so.
+        QVERIFY2(list->item(10)->text().contains(QLatin1String("reversed")), qPrintable(list->item(10)->text()));
+        auto *coverage = child<QLabel>(wizard, "coverageView");
+        QVERIFY(!coverage->pixmap().isNull());
+        QCOMPARE(coverage->pixmap().width(), 320);
+
+        // Calibrate in the background: the GUI thread keeps running meanwhile.
+        auto *calibrate = child<QPushButton>(wizard, "calibrate");
+        QVERIFY(calibrate->isEnabled());
+        calibrate->click();
+        QVERIFY(wizard.isBusy());
+        QVERIFY(!calibrate->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeoutMs);
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        QVERIFY2(wizard.lastError().isEmpty(), qPrintable(wizard.lastError()));
+        QVERIFY(wizard.outcome().has_value());
+        const CalibrationOutcome &o = *wizard.outcome();
+        QVERIFY(std::abs(o.baselineMetres - 0.120) < 0.0024);
+        QVERIFY(o.rmsStereo < 0.5);
+        QVERIFY(o.meanAbsDyAfter < 0.2);
+
+        // The figures are shown: RMS per camera and stereo, baseline, |dy| before and after.
+        const QString figures = child<QLabel>(wizard, "figures")->text();
+        qInfo("%s", qPrintable(figures));
+        QVERIFY2(figures.contains(QStringLiteral("stereo %1 px").arg(o.rmsStereo, 0, 'f', 3)), qPrintable(figures));
+        QVERIFY2(figures.contains(QStringLiteral("left %1 px").arg(o.rmsLeft, 0, 'f', 3)), qPrintable(figures));
+        QVERIFY2(figures.contains(QStringLiteral("Baseline: %1 m").arg(o.baselineMetres, 0, 'f', 4)), qPrintable(figures));
+        QVERIFY2(figures.contains(QStringLiteral("%1 px rectified").arg(o.meanAbsDyAfter, 0, 'f', 3)), qPrintable(figures));
+        QVERIFY2(list->item(0)->text().contains(QLatin1String("RMS")), qPrintable(list->item(0)->text()));
+
+        // A rectified pair, side by side, with rows drawn across.
+        const QPixmap preview = child<QLabel>(wizard, "rectifiedPreview")->pixmap();
+        QVERIFY(!preview.isNull());
+        QCOMPARE(preview.width(), 640);
+        QCOMPARE(preview.height(), 240);
+
+        QCOMPARE(ready.count(), 1);
+        QVERIFY(ready.at(0).at(1).toString().isEmpty());
+
+        // Save... writes the YAML that readCalibration reads back, and hands it over again.
+        auto *save = child<QPushButton>(wizard, "save");
+        QVERIFY(save->isEnabled());
+        save->click();
+        QCOMPARE(ready.count(), 2);
+        QCOMPARE(ready.at(1).at(1).toString(), savePath);
+        const auto back = readCalibration(savePath.toStdString());
+        QVERIFY2(back, back ? "" : back.error().c_str());
+        QVERIFY(back->imageSize == (ImageSize{640, 480}));
+        QVERIFY((back->K1 - o.calibration.K1).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY((back->T - o.calibration.T).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY(std::abs(back->baseline() - o.baselineMetres) < 1e-6);
+        const auto handed = qvariant_cast<StereoCalibration>(ready.at(1).at(0));
+        QVERIFY((handed.P2 - o.calibration.P2).cwiseAbs().maxCoeff() < 1e-12);
+    }
+
+    void livePairsAndTooFew()
+    {
+        CalibrationWizard wizard;
+        wizard.setBoard(kBumblebeeBoard);
+        QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+        QSignalSpy ready(&wizard, &CalibrationWizard::calibrationReady);
+        for (const char *n : {"01", "02"}) {
+            const cv::Mat left = cv::imread((kBumblebee + "/left" + n + ".jpg").toStdString());
+            const cv::Mat right = cv::imread((kBumblebee + "/right" + n + ".jpg").toStdString());
+            QVERIFY(!left.empty() && !right.empty());
+            wizard.addPair(left, right);
+        }
+        // A frame without the board (the sample scene).
+        const cv::Mat scene = cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_left.jpg");
+        wizard.addPair(scene, cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_right.jpg"));
+        QCOMPARE(wizard.pairCount(), 3);
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        QCOMPARE(wizard.acceptedCount(), 2);
+        auto *list = child<QListWidget>(wizard, "pairList");
+        QVERIFY2(list->item(2)->text().contains(QLatin1String("rejected, no 6x4 board found in either image")),
+                 qPrintable(list->item(2)->text()));
+        QVERIFY(!list->item(2)->data(Qt::UserRole).toBool());
+
+        child<QPushButton>(wizard, "calibrate")->click();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeoutMs);
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QCOMPARE(ready.count(), 0);
+        const QString status = child<QLabel>(wizard, "status")->text();
+        QVERIFY2(status.contains(QLatin1String("only 2 of 3 pairs are usable")), qPrintable(status));
+        QVERIFY2(status.contains(QLatin1String("live 3: no 6x4 board found")), qPrintable(status));
+        QVERIFY(!child<QPushButton>(wizard, "save")->isEnabled());
+        QVERIFY(!wizard.saveTo(QStringLiteral("/tmp/never-written.yaml")));
+    }
+
+    void boardSizeMatchesNothing()
+    {
+        CalibrationWizard wizard;
+        wizard.setBoard(ChessboardSpec{cv::Size(7, 5), 0.03});
+        QVERIFY(wizard.loadFolder(kBumblebee));
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        QCOMPARE(wizard.acceptedCount(), 0);
+        QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+        wizard.calibrate();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeoutMs);
+        QVERIFY2(wizard.lastError().contains(QLatin1String("no chessboard of 7x5 inner corners")), qPrintable(wizard.lastError()));
+        QVERIFY2(wizard.lastError().contains(QLatin1String("6x4")), qPrintable(wizard.lastError()));
+
+        // Changing the board size detects the pairs again.
+        child<QSpinBox>(wizard, "boardColumns")->setValue(6);
+        child<QSpinBox>(wizard, "boardRows")->setValue(4);
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy() && wizard.acceptedCount() == 11, kTimeoutMs);
+    }
+
+    void badFolder()
+    {
+        CalibrationWizard wizard;
+        QTemporaryDir empty;
+        QVERIFY(!wizard.loadFolder(empty.path()));
+        QVERIFY2(wizard.lastError().contains(empty.path()), qPrintable(wizard.lastError()));
+        QCOMPARE(wizard.pairCount(), 0);
+        // A cancelled chooser does nothing.
+        wizard.setChoosers({[](QWidget *) { return QString(); }, {}});
+        child<QPushButton>(wizard, "chooseFolder")->click();
+        QCOMPARE(wizard.pairCount(), 0);
+    }
+
+    void closesWhileBusy()
+    {
+        // Destroyed with detections queued and a calibration maybe running: no crash, no hang.
+        auto wizard = std::make_unique<CalibrationWizard>();
+        wizard->setBoard(kBumblebeeBoard);
+        QVERIFY(wizard->loadFolder(kBumblebee));
+        QVERIFY(wizard->isBusy());
+        wizard.reset();
+        QCoreApplication::processEvents(); // results posted before the end are dropped
+    }
+};
+
+QTEST_MAIN(TestCalibrationWizard)
+#include "tst_calibrationwizard.moc"
