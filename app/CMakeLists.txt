@@ -4,6 +4,7 @@ add_library(stereoavoid_app STATIC
     ExitCode.h
     HeadlessRun.h HeadlessRun.cpp
     SweepOutput.h SweepOutput.cpp
+    CalibrateRun.h CalibrateRun.cpp
 )
 target_link_libraries(stereoavoid_app
     PUBLIC StereoAvoid::Core

@@ -90,6 +90,23 @@ CommandLine::CommandLine()
                                        "(repeatable: every combination). Writes a CSV per setting and frame, a "
                                        "summary CSV and a PNG plot next to --report (default sweep.csv)."),
                         QStringLiteral("NAME=VALUES")});
+    m_parser.addOption({QStringLiteral("calibrate"),
+                        QStringLiteral("Calibrate the stereo camera from the chessboard pairs in DIR (the layouts "
+                                       "of dir:PATH) and write --output."),
+                        QStringLiteral("DIR")});
+    m_parser.addOption({QStringLiteral("board"),
+                        QStringLiteral("With --calibrate: the chessboard's inner corners, COLSxROWS (9x6)."),
+                        QStringLiteral("COLSxROWS")});
+    m_parser.addOption({QStringLiteral("square"),
+                        QStringLiteral("With --calibrate: the side of one square in metres (0.025)."),
+                        QStringLiteral("METRES")});
+    m_parser.addOption({QStringLiteral("output"),
+                        QStringLiteral("With --calibrate: the calibration file to write (OpenCV YAML)."),
+                        QStringLiteral("FILE")});
+    m_parser.addOption({QStringLiteral("ros-output"),
+                        QStringLiteral("With --calibrate: also write left.yaml and right.yaml (ROS camera_info) "
+                                       "into DIR."),
+                        QStringLiteral("DIR")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -249,6 +266,25 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (m_parser.isSet(QStringLiteral("screenshot")) && m_options.disparityFile) {
         m_error = QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless");
         return Outcome::BadUsage;
+    }
+    if (m_parser.isSet(QStringLiteral("calibrate"))) {
+        m_options.calibrate.folder = m_parser.value(QStringLiteral("calibrate"));
+        m_options.calibrate.board = m_parser.value(QStringLiteral("board"));
+        m_options.calibrate.square = m_parser.isSet(QStringLiteral("square"))
+            ? m_parser.value(QStringLiteral("square")).toDouble()
+            : 0.0;
+        m_options.calibrate.output = m_parser.value(QStringLiteral("output"));
+        m_options.calibrate.rosOutput = m_parser.value(QStringLiteral("ros-output"));
+        if (m_options.calibrate.board.isEmpty()) {
+            m_error = QStringLiteral("--calibrate needs --board COLSxROWS (inner corners, as in 9x6)");
+            return Outcome::BadUsage;
+        }
+        if (!m_parser.isSet(QStringLiteral("square"))) {
+            m_error = QStringLiteral("--calibrate needs --square METRES (the side of one square, as in 0.025)");
+            return Outcome::BadUsage;
+        }
+        m_options.mode = RunOptions::Mode::Calibrate;
+        return Outcome::Run;
     }
     if (!m_options.sweeps.empty() && m_parser.isSet(QStringLiteral("screenshot"))) {
         m_error = QStringLiteral("--sweep runs without a window; it cannot be combined with --screenshot");

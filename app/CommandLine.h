@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/CalibrateRun.h"
 #include "core/ParameterSweep.h"
 #include "core/Settings.h"
 
@@ -15,7 +16,7 @@ namespace stereoavoid {
 
 // What the command line asks for.
 struct RunOptions {
-    enum class Mode { Gui, Headless, Screenshot };
+    enum class Mode { Gui, Headless, Screenshot, Calibrate };
     Mode mode = Mode::Gui;
     Settings settings;
     std::vector<std::string> givenParameters; // table keys set on the command line
@@ -31,6 +32,7 @@ struct RunOptions {
     bool swapLeftRight = false;
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
     QString screenshotDir;  // --screenshot DIR
+    CalibrateOptions calibrate; // --calibrate DIR --board --square --output
     QString reportFile;     // --report FILE.csv or FILE.jsonl
     std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
     QString saveDisparity;

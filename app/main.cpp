@@ -99,6 +99,11 @@ int main(int argc, char **argv)
     if (!options.logRules.isEmpty())
         QLoggingCategory::setFilterRules(QString(options.logRules).replace(QLatin1Char(';'), QLatin1Char('\n')));
 
+    if (options.mode == RunOptions::Mode::Calibrate) {
+        const QCoreApplication app(argc, argv);
+        setApplicationInfo();
+        return runCalibration(options.calibrate, out, err);
+    }
     // A sweep draws its plot, which needs fonts but never a display.
     if (!options.sweeps.empty()) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))

@@ -4,6 +4,7 @@
 #include "core/SettingsJson.h"
 #include "core/WindowHistogram.h"
 #include "core/capture/SourceFactory.h"
+#include "ui/CalibrationWizard.h"
 #include "ui/ColorBar.h"
 #include "ui/DisparityColorizer.h"
 #include "ui/DisparityHistogram.h"
@@ -212,6 +213,17 @@ void MainWindow::buildMenusAndShortcuts()
                                                           tr("Calibrations (*.yaml *.yml *.xml);;All files (*)"));
         if (!path.isEmpty())
             loadCalibration(path);
+    });
+    file->addAction(tr("Calibrate from &chessboards..."), this, [this] {
+        // Non-modal: the pipeline goes on while the operator calibrates.
+        auto *wizard = new CalibrationWizard(this);
+        wizard->setAttribute(Qt::WA_DeleteOnClose);
+        connect(wizard, &CalibrationWizard::calibrationReady, this,
+                [this](const StereoCalibration &calibration, const QString &savedPath) {
+                    m_userCalibration = true;
+                    useCalibration(calibration, savedPath.isEmpty() ? tr("new calibration (not saved yet)") : savedPath);
+                });
+        wizard->show();
     });
     QAction *snapshot = file->addAction(tr("Save &snapshot"), this, &MainWindow::saveSnapshot);
     snapshot->setShortcut(QKeySequence::Save);

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QImage>
 #include <QMap>
+#include <QRegularExpression>
 #include <QSet>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -330,6 +331,60 @@ private slots:
         QVERIFY(QFile::exists(m_dir.filePath(QStringLiteral("t-sweep-summary.csv"))));
         const QImage plot(m_dir.filePath(QStringLiteral("t-sweep-summary.png")));
         QVERIFY(!plot.isNull() && plot.width() >= 800);
+    }
+
+    void calibrateThenUse()
+    {
+        const QString output = m_dir.filePath(QStringLiteral("bb2.yaml"));
+        const QString ros = m_dir.filePath(QStringLiteral("bb2-ros"));
+        const Run r = run({"--calibrate", QStringLiteral(STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard"), "--board", "6x4",
+                           "--square", "0.030", "--output", output, "--ros-output", ros});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QString text = QString::fromUtf8(r.out);
+        QVERIFY(text.contains(QLatin1String("pairs used: 11 of 11")));
+        const QRegularExpression baseline(QStringLiteral("baseline: ([0-9.]+) m"));
+        const auto m = baseline.match(text);
+        QVERIFY(m.hasMatch());
+        QVERIFY(std::abs(m.captured(1).toDouble() - 0.120) < 0.0024); // within 2 %
+        QVERIFY(text.contains(QLatin1String("before rectification")));
+        // The written calibration (and its ROS twin) rectify the raw scenes.
+        for (const QString &calibration : {output, ros}) {
+            const Run used = run({"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right",
+                                  kBumblebee + "chair01_right.jpg", "--calibration", calibration});
+            QVERIFY2(used.exitCode == 0, used.err.constData());
+            const QJsonObject o = QJsonDocument::fromJson(used.out).object();
+            QVERIFY(std::abs(o["calibration"].toObject()["baseline_m"].toDouble() - 0.120) < 0.0024);
+            QVERIFY(o["windows"].toArray()[2].toObject()["valid"].toInt() > 30000);
+        }
+    }
+
+    void calibrateErrors_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("message");
+        const QString chess = QStringLiteral(STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard");
+        const QString out = QStringLiteral("/tmp/never-written.yaml");
+        QTest::newRow("a board size that matches nothing")
+            << QStringList{"--calibrate", chess, "--board", "7x7", "--square", "0.03", "--output", out} << 3 << "7x7";
+        QTest::newRow("a folder without pairs") << QStringList{"--calibrate", "/no/folder", "--board", "6x4", "--square",
+                                                               "0.03", "--output", out}
+                                                << 3 << "/no/folder";
+        QTest::newRow("no board size") << QStringList{"--calibrate", chess, "--square", "0.03", "--output", out} << 2
+                                       << "--calibrate needs --board";
+        QTest::newRow("a board size that is not one") << QStringList{"--calibrate", chess, "--board", "six", "--square",
+                                                                     "0.03", "--output", out}
+                                                      << 2 << "--board: 'six'";
+    }
+
+    void calibrateErrors()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(int, exitCode);
+        QFETCH(QString, message);
+        const Run r = run(arguments);
+        QCOMPARE(r.exitCode, exitCode);
+        QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
     }
 
     void helpAndVersion()
