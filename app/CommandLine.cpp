@@ -107,6 +107,22 @@ CommandLine::CommandLine()
                         QStringLiteral("With --calibrate: also write left.yaml and right.yaml (ROS camera_info) "
                                        "into DIR."),
                         QStringLiteral("DIR")});
+    m_parser.addOption({QStringLiteral("udp"),
+                        QStringLiteral("Send one JSON datagram per frame (the suggestion, raw and held, per-window "
+                                       "fraction and mean, latency) to HOST:PORT. Only sends; listens on no port."),
+                        QStringLiteral("HOST:PORT")});
+    m_parser.addOption({QStringLiteral("hold-frames"),
+                        QStringLiteral("A new direction must come this many frames in a row before the suggestion "
+                                       "changes (0: at once)."),
+                        QStringLiteral("K")});
+    m_parser.addOption({QStringLiteral("hold-ms"),
+                        QStringLiteral("A new direction must last this many milliseconds before the suggestion "
+                                       "changes (0: at once)."),
+                        QStringLiteral("D")});
+    m_parser.addOption({QStringLiteral("stale-ms"),
+                        QStringLiteral("Watchdog: with no fresh result for this many milliseconds the suggestion "
+                                       "becomes stop, with why (0: off)."),
+                        QStringLiteral("X")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -267,6 +283,26 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         m_error = QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless");
         return Outcome::BadUsage;
     }
+    const auto wholeNumber = [this](const char *name, long long maximum, long long &target) {
+        const QString key = QString::fromLatin1(name);
+        if (!m_parser.isSet(key))
+            return true;
+        bool ok = false;
+        target = m_parser.value(key).toLongLong(&ok);
+        if (!ok || target < 0 || target > maximum) {
+            m_error = QStringLiteral("--%1: '%2' is out of range; allowed: a whole number from 0 to %3")
+                          .arg(key, m_parser.value(key))
+                          .arg(maximum);
+            return false;
+        }
+        return true;
+    };
+    long long holdFrames = 0;
+    if (!wholeNumber("hold-frames", 1000, holdFrames) || !wholeNumber("hold-ms", 60000, m_options.holdMs)
+        || !wholeNumber("stale-ms", 60000, m_options.staleMs))
+        return Outcome::BadUsage;
+    m_options.holdFrames = static_cast<int>(holdFrames);
+    m_options.udpTarget = m_parser.value(QStringLiteral("udp"));
     if (m_parser.isSet(QStringLiteral("calibrate"))) {
         m_options.calibrate.folder = m_parser.value(QStringLiteral("calibrate"));
         m_options.calibrate.board = m_parser.value(QStringLiteral("board"));

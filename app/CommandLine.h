@@ -34,6 +34,10 @@ struct RunOptions {
     QString screenshotDir;  // --screenshot DIR
     CalibrateOptions calibrate; // --calibrate DIR --board --square --output
     QString reportFile;     // --report FILE.csv or FILE.jsonl
+    QString udpTarget;             // --udp HOST:PORT
+    int holdFrames = 0;            // --hold-frames K
+    long long holdMs = 0;          // --hold-ms D
+    long long staleMs = 0;         // --stale-ms X; 0: no watchdog
     std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
     QString saveDisparity;
     QString saveRectifiedDir;

@@ -38,6 +38,8 @@ add_library(stereoavoid_core STATIC
     capture/SessionRecorder.h capture/SessionRecorder.cpp
     capture/ReplaySource.h capture/ReplaySource.cpp
     capture/SourceFactory.h capture/SourceFactory.cpp
+    teleop/SuggestionStabilizer.h teleop/SuggestionStabilizer.cpp
+    teleop/SuggestionStream.h teleop/SuggestionStream.cpp
     pipeline/LatestSlot.h
     pipeline/Pipeline.h pipeline/Pipeline.cpp
     capture/Dc1394Bus.h
@@ -55,7 +57,7 @@ target_include_directories(stereoavoid_core PUBLIC
     ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(stereoavoid_core
-    PUBLIC Qt6::Core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio Eigen3::Eigen
+    PUBLIC Qt6::Core Qt6::Network opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio Eigen3::Eigen
     PRIVATE StereoAvoid::Warnings PkgConfig::DC1394)
 # OpenMP SIMD pragmas only: vectorised reductions without a threading runtime.
 target_compile_options(stereoavoid_core PRIVATE -fopenmp-simd)

@@ -8,6 +8,7 @@
 #include <QMap>
 #include <QRegularExpression>
 #include <QSet>
+#include <QUdpSocket>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -387,6 +388,36 @@ private slots:
         QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
     }
 
+    void suggestionDatagramsAndTheWatchdog()
+    {
+        QUdpSocket receiver;
+        QVERIFY(receiver.bind(QHostAddress::LocalHost, 0));
+        const QString target = QStringLiteral("127.0.0.1:%1").arg(receiver.localPort());
+        // One frame a second with a 300 ms watchdog: frame, stop, frame.
+        QProcess process;
+        process.start(QStringLiteral(STEREOAVOID_EXECUTABLE),
+                      {"--headless", "--source", "sample", "--frames", "2", "--fps", "1", "--udp", target, "--stale-ms",
+                       "300", "--hold-frames", "1"});
+        QVERIFY(process.waitForFinished(30000));
+        QCOMPARE(process.exitCode(), 0);
+        QList<QJsonObject> received;
+        while (receiver.hasPendingDatagrams()) {
+            QByteArray datagram(int(receiver.pendingDatagramSize()), '\0');
+            receiver.readDatagram(datagram.data(), datagram.size());
+            QJsonParseError error;
+            received << QJsonDocument::fromJson(datagram, &error).object();
+            QCOMPARE(error.error, QJsonParseError::NoError);
+        }
+        QVERIFY2(received.size() >= 3, qPrintable(QString::number(received.size())));
+        QCOMPARE(received.first()["sequence"].toInt(), 0);
+        QVERIFY(received.first()["windows"].toArray().size() == 3);
+        QVERIFY(received.first().contains("raw") && received.first().contains("latency_ms"));
+        QCOMPARE(received[1]["suggestion"].toString(), QStringLiteral("stop"));
+        QVERIFY(received[1]["reason"].toString().contains(QLatin1String("no fresh result")));
+        QCOMPARE(received.last()["sequence"].toInt(), 1); // it recovers by itself
+        QVERIFY(received.last()["suggestion"].toString() != QLatin1String("stop"));
+    }
+
     void helpAndVersion()
     {
         const Run help = run({"--help"});
@@ -437,6 +468,8 @@ private slots:
         QTest::newRow("sweeping a matcher parameter") << QStringList{"--sweep", "block-size=5:15:2"} << "cannot be swept";
         QTest::newRow("sweep with a bad range") << QStringList{"--sweep", "threshold=90:40:10"} << "FROM <= TO";
         QTest::newRow("report of an unknown kind") << QStringList{"--headless", "--report", "run.txt"} << "neither FILE.csv nor FILE.jsonl";
+        QTest::newRow("udp without a port") << QStringList{"--headless", "--udp", "127.0.0.1"} << "--udp: '127.0.0.1' is not HOST:PORT";
+        QTest::newRow("negative hold") << QStringList{"--headless", "--hold-frames", "-1"} << "--hold-frames: '-1' is out of range";
         QTest::newRow("bad option without --headless needs no display")
             << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
     }

@@ -1,0 +1,1 @@
+stereoavoid_add_test(tst_suggestionstabilizer SOURCES tst_suggestionstabilizer.cpp LIBRARIES StereoAvoid::Core)
