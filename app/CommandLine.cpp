@@ -1,6 +1,8 @@
 #include "app/CommandLine.h"
 
 #include "core/ParameterTable.h"
+#include "core/ProfileFile.h"
+#include "core/TriclopsCalibration.h"
 
 #include <QCommandLineOption>
 
@@ -123,6 +125,11 @@ CommandLine::CommandLine()
                         QStringLiteral("Watchdog: with no fresh result for this many milliseconds the suggestion "
                                        "becomes stop, with why (0: off)."),
                         QStringLiteral("X")});
+    m_parser.addOption({QStringLiteral("profile"),
+                        QStringLiteral("Start from the settings of a profile (JSON saved by the tuning panel, or a "
+                                       "Point Grey Triclops .cal file's stored stereo settings); options given on "
+                                       "the command line override it."),
+                        QStringLiteral("FILE")});
     m_parser.addOption({QStringLiteral("log-rules"),
                         QStringLiteral("Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."),
                         QStringLiteral("RULES")});
@@ -156,6 +163,7 @@ CommandLine::CommandLine()
 CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
 {
     m_options = RunOptions{};
+    m_badInput = false;
     if (!m_parser.parse(arguments)) {
         m_error = m_parser.errorText();
         return Outcome::BadUsage;
@@ -170,6 +178,27 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         return Outcome::BadUsage;
     }
 
+    if (m_parser.isSet(QStringLiteral("profile"))) {
+        // The profile first, so that what the command line gives goes on top of it.
+        const QString path = m_parser.value(QStringLiteral("profile"));
+        if (path.endsWith(QLatin1String(".cal"), Qt::CaseInsensitive)) {
+            auto triclops = readTriclopsCalibration(path.toStdString());
+            if (!triclops) {
+                m_error = QString::fromStdString(triclops.error());
+                m_badInput = true;
+                return Outcome::BadUsage;
+            }
+            m_options.settings = triclopsProfile(*triclops, m_options.settings, 640);
+        } else {
+            auto loaded = loadProfile(path, m_options.settings);
+            if (!loaded) {
+                m_error = QString::fromStdString(loaded.error());
+                m_badInput = true;
+                return Outcome::BadUsage;
+            }
+            m_options.settings = *loaded;
+        }
+    }
     for (const ParameterSpec &spec : parameterTable()) {
         const QString name = qs(spec.key);
         if (!m_parser.isSet(name))

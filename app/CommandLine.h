@@ -59,6 +59,8 @@ public:
     Outcome parse(const QStringList &arguments);
     const RunOptions &options() const { return m_options; }
     QString errorText() const { return m_error; }
+    // The error is about a file (a profile that cannot be read), not about the options: exit 3.
+    bool errorIsBadInput() const { return m_badInput; }
     // Needs a QCoreApplication.
     QString helpText() const { return m_parser.helpText(); }
 
@@ -66,6 +68,7 @@ private:
     QCommandLineParser m_parser;
     RunOptions m_options;
     QString m_error;
+    bool m_badInput = false;
 };
 
 } // namespace stereoavoid

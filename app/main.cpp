@@ -81,7 +81,7 @@ int main(int argc, char **argv)
     switch (outcome) {
     case CommandLine::Outcome::BadUsage:
         err << "stereo-avoid: " << commandLine.errorText() << Qt::endl;
-        return ExitBadUsage;
+        return commandLine.errorIsBadInput() ? ExitBadInput : ExitBadUsage;
     case CommandLine::Outcome::ShowVersion:
         out << kApplicationName << ' ' << kVersion << Qt::endl;
         return ExitDone;

@@ -418,6 +418,29 @@ private slots:
         QVERIFY(received.last()["suggestion"].toString() != QLatin1String("stop"));
     }
 
+    void profiles()
+    {
+        const QString good = m_dir.filePath(QStringLiteral("near.json"));
+        const QString bad = m_dir.filePath(QStringLiteral("bad.json"));
+        {
+            QFile f(good);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"format":"stereoavoid-settings","version":1,"name":"near","parameters":{"threshold":60,"method":"mean"}})");
+            QFile b(bad);
+            QVERIFY(b.open(QIODevice::WriteOnly));
+            b.write(R"({"format":"stereoavoid-settings","version":1,"parameters":{"threshold":5000}})");
+        }
+        const Run r = run({"--headless", "--frames", "1", "--fps", "0", "--profile", good, "--rate", "0.3"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["threshold"].toDouble(), 60.0); // from the profile
+        QCOMPARE(o["method"].toString(), QStringLiteral("mean"));
+        QCOMPARE(o["rate"].toDouble(), 0.3); // the command line on top
+        const Run b = run({"--headless", "--frames", "1", "--profile", bad});
+        QCOMPARE(b.exitCode, 3);
+        QVERIFY2(QString::fromUtf8(b.err).contains(QLatin1String("field 'threshold'")), b.err.constData());
+    }
+
     void helpAndVersion()
     {
         const Run help = run({"--help"});
