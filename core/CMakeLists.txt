@@ -14,6 +14,7 @@ add_library(stereoavoid_core STATIC
     Decision.h Decision.cpp
     Settings.h
     MatcherParameters.h MatcherParameters.cpp
+    StereoPairCheck.h StereoPairCheck.cpp
     StereoMatcher.h StereoMatcher.cpp
     Rectifier.h Rectifier.cpp
     StereoProcessor.h StereoProcessor.cpp

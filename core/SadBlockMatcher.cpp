@@ -1,5 +1,7 @@
 #include "core/SadBlockMatcher.h"
 
+#include "core/StereoPairCheck.h"
+
 #include "core/SadBlockBand.h"
 
 #include <opencv2/core/simd_intrinsics.hpp> // the build's own instruction set: SSE2 on plain x86-64
@@ -29,7 +31,6 @@ namespace {
 int alignDown(int v, int a) { return v / a * a; }
 int alignUp(int v, int a) { return (v + a - 1) / a * a; }
 
-std::string sizeText(const cv::Mat &m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
 const cv::Mat &asGrey(const cv::Mat &image, cv::Mat &scratch)
 {
@@ -189,17 +190,9 @@ void SadBlockMatcher::prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, 
 
 std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat &left, const cv::Mat &right)
 {
-    if (left.empty() || right.empty())
-        return std::unexpected(std::string("stereo matching needs two images"));
-    if (left.size() != right.size())
-        return std::unexpected("left is " + sizeText(left) + " and right is " + sizeText(right)
-                               + "; a stereo pair has one size");
-    if (left.depth() != CV_8U || right.depth() != CV_8U || left.channels() != right.channels())
-        return std::unexpected(std::string("stereo matching needs 8-bit images with the same channels"));
     const MatcherParameters &p = m_parameters;
-    if (p.blockSize > std::min(left.cols, left.rows))
-        return std::unexpected("--block-size: " + std::to_string(p.blockSize) + " is larger than the "
-                               + sizeText(left) + " images");
+    if (auto valid = checkStereoPair(left, right, p.blockSize); !valid)
+        return std::unexpected(valid.error());
 
     // The kernel: AVX2 where the CPU has it, else the build's baseline vectors, else plain C++;
     // 16-bit costs need 2 x cap x block^2 below SHRT_MAX.

@@ -1,5 +1,7 @@
 #include "core/StereoMatcher.h"
 
+#include "core/StereoPairCheck.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <limits>
@@ -27,7 +29,6 @@ const cv::Mat &asGrey(const cv::Mat &image, cv::Mat &scratch)
     return scratch;
 }
 
-std::string sizeText(const cv::Mat &m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
 // OpenCV's fixed point (1/16 px, below min disparity = unmatched) to pixels with NaN. A plain
 // vectorised loop: a fraction of a millisecond at 640x480, beside the matcher's own cost.
@@ -104,16 +105,8 @@ void StereoMatcher::applyToOpenCv(int channels)
 
 std::expected<DisparityMap, std::string> StereoMatcher::compute(const cv::Mat &left, const cv::Mat &right)
 {
-    if (left.empty() || right.empty())
-        return std::unexpected(std::string("stereo matching needs two images"));
-    if (left.size() != right.size())
-        return std::unexpected("left is " + sizeText(left) + " and right is " + sizeText(right)
-                               + "; a stereo pair has one size");
-    if (left.depth() != CV_8U || right.depth() != CV_8U || left.channels() != right.channels())
-        return std::unexpected(std::string("stereo matching needs 8-bit images with the same channels"));
-    if (m_parameters.blockSize > std::min(left.cols, left.rows))
-        return std::unexpected("--block-size: " + std::to_string(m_parameters.blockSize)
-                               + " is larger than the " + sizeText(left) + " images");
+    if (auto valid = checkStereoPair(left, right, m_parameters.blockSize); !valid)
+        return std::unexpected(valid.error());
 
     if (m_parameters.kind == MatcherKind::Sad) {
         auto map = m_sad.compute(left, right);
