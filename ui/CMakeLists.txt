@@ -11,6 +11,7 @@ add_library(stereoavoid_ui STATIC
     DisparityColorizer.h DisparityColorizer.cpp
     WindowOverlayView.h WindowOverlayView.cpp
     MainWindow.h MainWindow.cpp
+    AxisTicks.h
     ColorBar.h ColorBar.cpp
     DisparityHistogram.h DisparityHistogram.cpp
     SuggestionTimeline.h SuggestionTimeline.cpp

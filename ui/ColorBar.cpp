@@ -1,5 +1,7 @@
 #include "ui/ColorBar.h"
 
+#include "ui/AxisTicks.h"
+
 #include <QPainter>
 
 #include <algorithm>
@@ -8,19 +10,6 @@
 namespace stereoavoid {
 
 namespace {
-
-// 1, 2 or 5 times a power of ten, at least `raw`.
-double niceStep(double raw)
-{
-    if (!(raw > 0.0) || !std::isfinite(raw))
-        return 1.0;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0}) {
-        if (m * magnitude >= raw)
-            return m * magnitude;
-    }
-    return 10.0 * magnitude;
-}
 
 QString metres(double z)
 {

@@ -1,5 +1,7 @@
 #include "ui/SuggestionTimeline.h"
 
+#include "ui/AxisTicks.h"
+
 #include "ui/DirectionStyle.h"
 
 #include <QPainter>
@@ -17,19 +19,6 @@ constexpr std::array<DecisionMethod, 3> kMethods = {DecisionMethod::Mean, Decisi
 constexpr double kRowGap = 4.0;
 
 int rowIndex(DecisionMethod method) { return static_cast<int>(method); }
-
-// 1, 2 or 5 times a power of ten, at least `raw`.
-double niceStep(double raw)
-{
-    if (!(raw > 0.0) || !std::isfinite(raw))
-        return 1.0;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0}) {
-        if (m * magnitude >= raw)
-            return m * magnitude;
-    }
-    return 10.0 * magnitude;
-}
 
 QFont boldFont(QFont font)
 {
