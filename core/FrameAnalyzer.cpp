@@ -48,6 +48,8 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     FrameResult result;
     result.reference = std::move(frame->rectifiedLeft);
     result.rectifiedRight = std::move(frame->rectifiedRight);
+    result.rawLeft = pair.left;
+    result.rawRight = pair.right;
     result.disparity = std::move(frame->disparity);
     result.captureTimestampUs = pair.timestampUs;
     result.report.frame = pair.sequence;

@@ -16,6 +16,8 @@ struct FrameResult {
     FrameReport report;
     cv::Mat reference;      // the rectified left image
     cv::Mat rectifiedRight;
+    cv::Mat rawLeft;        // the pair as captured (shared, not copied): calibration needs it raw
+    cv::Mat rawRight;
     DisparityMap disparity;
     std::int64_t captureTimestampUs = 0;
 };

@@ -9,6 +9,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -36,6 +37,10 @@ constexpr int kThumbnailWidth = 320; // both images side by side
 constexpr int kCoverageWidth = 320;
 constexpr int kPreviewWidth = 640;
 constexpr int kPreviewRowStep = 24; // pixels of the rectified images between drawn rows
+constexpr std::chrono::milliseconds kAutoCollectInterval{1500};
+// A collected board whose corners lie this close (mean, as a share of the image width) to a kept
+// pair's adds nothing: the operator has not moved it.
+constexpr double kSameViewShare = 0.03;
 
 // The pair side by side, scaled down, with the board's corners drawn (OpenCV's colours for a
 // found board; red circles for corners found without a match).
@@ -106,6 +111,8 @@ QString figuresText(const CalibrationOutcome &o)
 } // namespace
 
 struct CalibrationWizard::Pair {
+    quint64 id = 0; // stable while pairs before it are removed
+    bool automatic = false; // collected automatically: dropped when it adds nothing
     QString name;
     QString leftPath; // empty for a live pair
     QString rightPath;
@@ -179,6 +186,8 @@ CalibrationWizard::CalibrationWizard(QWidget *parent)
         return QFileDialog::getSaveFileName(p, tr("Save calibration"), QStringLiteral("calibration.yaml"),
                                             tr("OpenCV YAML (*.yaml *.yml)"));
     };
+    m_autoTimer.setInterval(kAutoCollectInterval);
+    connect(&m_autoTimer, &QTimer::timeout, this, &CalibrationWizard::collectTick);
     buildUi();
     updateState();
 }
@@ -223,6 +232,16 @@ void CalibrationWizard::buildUi()
     m_chooseFolder = new QPushButton(tr("Choose folder..."), this);
     m_chooseFolder->setObjectName(QStringLiteral("chooseFolder"));
     boardRow->addWidget(m_chooseFolder);
+    m_addLive = new QPushButton(tr("Add live pair"), this);
+    m_addLive->setObjectName(QStringLiteral("addLivePair"));
+    m_addLive->setToolTip(tr("The running source's newest pair, as captured (before rectification)"));
+    boardRow->addWidget(m_addLive);
+    m_autoCollect = new QCheckBox(tr("Collect while the board moves"), this);
+    m_autoCollect->setObjectName(QStringLiteral("autoCollect"));
+    m_autoCollect->setToolTip(tr("Takes a live pair every %1 s; keeps it when the board is found in both images "
+                                 "and stands elsewhere than in the pairs kept so far")
+                                  .arg(double(kAutoCollectInterval.count()) / 1000.0, 0, 'f', 1));
+    boardRow->addWidget(m_autoCollect);
     m_clear = new QPushButton(tr("Clear"), this);
     m_clear->setObjectName(QStringLiteral("clearPairs"));
     boardRow->addWidget(m_clear);
@@ -271,6 +290,8 @@ void CalibrationWizard::buildUi()
 
     connect(m_chooseFolder, &QPushButton::clicked, this, &CalibrationWizard::chooseFolder);
     connect(m_clear, &QPushButton::clicked, this, &CalibrationWizard::clearPairs);
+    connect(m_addLive, &QPushButton::clicked, this, &CalibrationWizard::addLivePair);
+    connect(m_autoCollect, &QCheckBox::toggled, this, &CalibrationWizard::setAutoCollect);
     connect(m_calibrate, &QPushButton::clicked, this, &CalibrationWizard::calibrate);
     connect(m_save, &QPushButton::clicked, this, &CalibrationWizard::save);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -288,6 +309,14 @@ void CalibrationWizard::setChoosers(Choosers choosers)
         m_choosers.folder = std::move(choosers.folder);
     if (choosers.saveFile)
         m_choosers.saveFile = std::move(choosers.saveFile);
+}
+
+void CalibrationWizard::setLiveSource(LiveSource source)
+{
+    m_liveSource = std::move(source);
+    if (!m_liveSource)
+        setAutoCollect(false);
+    updateState();
 }
 
 void CalibrationWizard::setBoard(const ChessboardSpec &board)
@@ -338,6 +367,7 @@ bool CalibrationWizard::loadFolder(const QString &folder)
     m_lastError.clear();
     for (const StereoPairFiles &f : *files) {
         Pair p;
+        p.id = m_nextPairId++;
         p.name = QString::fromStdString(f.name);
         p.leftPath = QString::fromStdString(f.left);
         p.rightPath = QString::fromStdString(f.right);
@@ -352,11 +382,62 @@ bool CalibrationWizard::loadFolder(const QString &folder)
 
 void CalibrationWizard::addPair(const cv::Mat &left, const cv::Mat &right)
 {
+    addLiveFrame(LiveFrame{left, right, -1}, false);
+}
+
+bool CalibrationWizard::addLivePair()
+{
+    const auto frame = m_liveSource ? m_liveSource() : std::nullopt;
+    if (!frame || frame->left.empty() || frame->right.empty()) {
+        showError(m_liveSource ? tr("the source has not delivered a frame yet") : tr("no live source"));
+        return false;
+    }
+    m_lastError.clear();
+    addLiveFrame(*frame, false);
+    return true;
+}
+
+void CalibrationWizard::setAutoCollect(bool on)
+{
+    on = on && m_liveSource;
+    if (m_autoCollect->isChecked() != on) {
+        const QSignalBlocker block(m_autoCollect);
+        m_autoCollect->setChecked(on);
+    }
+    if (on == m_autoTimer.isActive())
+        return;
+    if (on) {
+        m_autoTimer.start();
+        collectTick();
+    } else {
+        m_autoTimer.stop();
+    }
+    updateState();
+}
+
+void CalibrationWizard::collectTick()
+{
+    // One frame at a time: the next waits until this one is detected, and nothing is added
+    // while a calibration runs.
+    if (!m_liveSource || isBusy())
+        return;
+    const auto frame = m_liveSource();
+    if (!frame || frame->left.empty() || frame->sequence == m_lastLiveSequence)
+        return; // nothing new (paused, or the source is slower than the interval)
+    addLiveFrame(*frame, true);
+}
+
+void CalibrationWizard::addLiveFrame(const LiveFrame &frame, bool automatic)
+{
+    m_lastLiveSequence = frame.sequence;
     Pair p;
-    p.name = tr("live %1").arg(++m_liveCount);
-    // The source reuses its buffers: keep a copy.
-    p.left = left.clone();
-    p.right = right.clone();
+    p.id = m_nextPairId++;
+    p.automatic = automatic;
+    p.name = frame.sequence >= 0 ? tr("live %1 (frame %2)").arg(++m_liveCount).arg(frame.sequence)
+                                 : tr("live %1").arg(++m_liveCount);
+    // Copies: the pair must not change under the detection.
+    p.left = frame.left.clone();
+    p.right = frame.right.clone();
     p.item = new QListWidgetItem(p.name + tr(": detecting..."), m_list);
     m_pairs.push_back(std::move(p));
     queueDetection(pairCount() - 1);
@@ -364,9 +445,43 @@ void CalibrationWizard::addPair(const cv::Mat &left, const cv::Mat &right)
     updateState();
 }
 
+int CalibrationWizard::indexOf(quint64 id) const
+{
+    for (int i = 0; i < pairCount(); ++i) {
+        if (m_pairs[static_cast<std::size_t>(i)].id == id)
+            return i;
+    }
+    return -1;
+}
+
+int CalibrationWizard::sameViewAs(int index) const
+{
+    const Pair &p = m_pairs[static_cast<std::size_t>(index)];
+    const std::vector<cv::Point2f> &corners = p.outcome->leftCorners;
+    const double limit = kSameViewShare * p.outcome->imageSize.width;
+    for (int i = 0; i < pairCount(); ++i) {
+        const Pair &other = m_pairs[static_cast<std::size_t>(i)];
+        if (i == index || !other.outcome || !other.outcome->used || other.outcome->leftCorners.size() != corners.size())
+            continue;
+        double sum = 0.0;
+        for (std::size_t k = 0; k < corners.size(); ++k)
+            sum += cv::norm(corners[k] - other.outcome->leftCorners[k]);
+        if (!corners.empty() && sum / double(corners.size()) < limit)
+            return i;
+    }
+    return -1;
+}
+
+void CalibrationWizard::removePair(int index)
+{
+    delete m_pairs[static_cast<std::size_t>(index)].item;
+    m_pairs.erase(m_pairs.begin() + index);
+}
+
 void CalibrationWizard::clearPairs()
 {
     m_generation->fetch_add(1);
+    m_autoSkipped = 0;
     m_pairs.clear();
     m_list->clear();
     m_pendingDetections = 0;
@@ -386,7 +501,7 @@ void CalibrationWizard::queueDetection(int index)
     ++m_pendingDetections;
     const quint64 generation = m_generation->load();
     const cv::Size board(m_cols->value(), m_rows->value());
-    m_jobs->post([this, index, generation, board, name = p.name.toStdString(), leftPath = p.leftPath.toStdString(),
+    m_jobs->post([this, id = p.id, generation, board, name = p.name.toStdString(), leftPath = p.leftPath.toStdString(),
                   rightPath = p.rightPath.toStdString(), left = p.left, right = p.right,
                   current = m_generation]() mutable {
         if (current->load() != generation)
@@ -410,23 +525,32 @@ void CalibrationWizard::queueDetection(int index)
         QImage thumb = thumbnail(left, right, outcome, board);
         QMetaObject::invokeMethod(
             this,
-            [this, index, generation, left, right, outcome = std::move(outcome), thumb = std::move(thumb)]() mutable {
-                detected(index, generation, left, right, std::move(outcome), std::move(thumb));
+            [this, id, generation, left, right, outcome = std::move(outcome), thumb = std::move(thumb)]() mutable {
+                detected(id, generation, left, right, std::move(outcome), std::move(thumb));
             },
             Qt::QueuedConnection);
     });
 }
 
-void CalibrationWizard::detected(int index, quint64 generation, cv::Mat left, cv::Mat right, PairOutcome outcome,
+void CalibrationWizard::detected(quint64 id, quint64 generation, cv::Mat left, cv::Mat right, PairOutcome outcome,
                                  QImage thumbnailImage)
 {
-    if (generation != m_generation->load() || index >= pairCount())
+    const int index = indexOf(id);
+    if (generation != m_generation->load() || index < 0)
         return; // the pairs or the board changed meanwhile
     --m_pendingDetections;
     Pair &p = m_pairs[static_cast<std::size_t>(index)];
     p.left = std::move(left);
     p.right = std::move(right);
     p.outcome = std::move(outcome);
+    if (p.automatic && (!p.outcome->used || sameViewAs(index) >= 0)) {
+        ++m_autoSkipped;
+        m_lastSkipReason = p.outcome->used ? tr("%1, the board stands where a kept pair has it").arg(p.name)
+                                           : tr("%1, %2").arg(p.name, QString::fromStdString(p.outcome->rejectedBecause));
+        removePair(index);
+        updateState();
+        return;
+    }
     p.item->setIcon(QIcon(QPixmap::fromImage(thumbnailImage)));
     p.item->setText(pairText(p));
     p.item->setToolTip(QString::fromStdString(p.outcome->left + "\n" + p.outcome->right));
@@ -648,15 +772,27 @@ void CalibrationWizard::updateState()
     const bool busy = isBusy();
     m_calibrate->setEnabled(!busy && !m_pairs.empty());
     m_chooseFolder->setEnabled(!m_calibrating);
+    m_addLive->setEnabled(m_liveSource && !m_calibrating);
+    m_autoCollect->setEnabled(static_cast<bool>(m_liveSource));
     m_save->setEnabled(!busy && m_outcome.has_value());
     if (!m_lastError.isEmpty() || m_calibrating || m_outcome)
         return; // the status shows that
+    QString text;
     if (m_pairs.empty())
-        m_status->setText(tr("Choose a folder of chessboard pairs, or add pairs from the live source."));
+        text = m_liveSource ? tr("Choose a folder of chessboard pairs, or add pairs from the live source.")
+                            : tr("Choose a folder of chessboard pairs.");
     else if (m_pendingDetections > 0)
-        m_status->setText(tr("Detecting corners: %1 of %2 pairs left...").arg(m_pendingDetections).arg(pairCount()));
+        text = tr("Detecting corners: %1 of %2 pairs left...").arg(m_pendingDetections).arg(pairCount());
     else
-        m_status->setText(tr("%1 pairs, %2 accepted").arg(pairCount()).arg(acceptedCount()));
+        text = tr("%1 pairs, %2 accepted").arg(pairCount()).arg(acceptedCount());
+    if (isAutoCollecting())
+        text += tr("\nCollecting: move the board across the whole image, near and far, tilted.");
+    if (m_autoSkipped > 0)
+        text += (m_autoSkipped == 1 ? tr("\n1 collected frame dropped; the last: %2")
+                                    : tr("\n%1 collected frames dropped; the last: %2"))
+                    .arg(m_autoSkipped)
+                    .arg(m_lastSkipReason);
+    m_status->setText(text);
 }
 
 void CalibrationWizard::showError(const QString &message)

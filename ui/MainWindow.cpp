@@ -210,21 +210,11 @@ void MainWindow::buildMenusAndShortcuts()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("Open &calibration..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Stereo calibration"), QString(),
-                                                          tr("Calibrations (*.yaml *.yml *.xml);;All files (*)"));
+                                                          tr("Calibrations (*.yaml *.yml *.xml *.cal);;All files (*)"));
         if (!path.isEmpty())
             loadCalibration(path);
     });
-    file->addAction(tr("Calibrate from &chessboards..."), this, [this] {
-        // Non-modal: the pipeline goes on while the operator calibrates.
-        auto *wizard = new CalibrationWizard(this);
-        wizard->setAttribute(Qt::WA_DeleteOnClose);
-        connect(wizard, &CalibrationWizard::calibrationReady, this,
-                [this](const StereoCalibration &calibration, const QString &savedPath) {
-                    m_userCalibration = true;
-                    useCalibration(calibration, savedPath.isEmpty() ? tr("new calibration (not saved yet)") : savedPath);
-                });
-        wizard->show();
-    });
+    file->addAction(tr("Calibrate from &chessboards..."), this, &MainWindow::openCalibrationWizard);
     QAction *snapshot = file->addAction(tr("Save &snapshot"), this, &MainWindow::saveSnapshot);
     snapshot->setShortcut(QKeySequence::Save);
     file->addSeparator();
@@ -341,6 +331,26 @@ void MainWindow::selectMethod(DecisionMethod method)
     Settings s = m_settings;
     s.decision.method = method;
     applySettings(s);
+}
+
+CalibrationWizard *MainWindow::openCalibrationWizard()
+{
+    // Non-modal: the pipeline goes on while the operator calibrates.
+    auto *wizard = new CalibrationWizard(this);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    wizard->setLiveSource([this]() -> std::optional<CalibrationWizard::LiveFrame> {
+        const std::optional<PipelineResult> &newest = m_latest ? m_latest : m_shown;
+        if (!newest || newest->frame.rawLeft.empty())
+            return std::nullopt;
+        return CalibrationWizard::LiveFrame{newest->frame.rawLeft, newest->frame.rawRight, newest->frame.report.frame};
+    });
+    connect(wizard, &CalibrationWizard::calibrationReady, this,
+            [this](const StereoCalibration &calibration, const QString &savedPath) {
+                m_userCalibration = true;
+                useCalibration(calibration, savedPath.isEmpty() ? tr("new calibration (not saved yet)") : savedPath);
+            });
+    wizard->show();
+    return wizard;
 }
 
 void MainWindow::useCalibration(std::optional<StereoCalibration> calibration, const QString &origin)

@@ -16,6 +16,7 @@ class QSplitter;
 
 namespace stereoavoid {
 
+class CalibrationWizard;
 class ColorBar;
 class DisparityHistogram;
 class ParameterPanel;
@@ -41,6 +42,8 @@ public:
     bool openSource(const SourceChoice &choice);
     // A calibration chosen by the operator (overrides the one that came with the source).
     bool loadCalibration(const QString &path);
+    // The calibration wizard beside the window, fed with the source's raw pairs.
+    CalibrationWizard *openCalibrationWizard();
     void setStacked(bool stacked);
     bool isStacked() const;
 
@@ -52,6 +55,8 @@ public:
     SourcePanel *sourcePanel() const { return m_sourcePanel; }
     ParameterPanel *parameterPanel() const { return m_parameters; }
     long long framesShown() const { return m_framesShown; }
+    // The result on screen, if any.
+    const std::optional<PipelineResult> &shownResult() const { return m_shown; }
     // Paints the newest result now instead of at the next display tick.
     void renderNow();
     // Every result drawn as it comes (screenshot runs), instead of the newest at each display tick.

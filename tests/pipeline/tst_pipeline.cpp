@@ -198,6 +198,11 @@ private slots:
         QCOMPARE(again.frame.report.parameters.threshold, 10.0);
         QVERIFY(again.frame.report.decision.stats.windows[RightWindow].above > 0);
         QVERIFY(again.frame.report.decision.suggestion == again.frame.report.decision.decisions.mean);
+        // The pair as captured comes along (the calibration wizard takes it), also when re-decided.
+        QCOMPARE(first.frame.rawLeft.size(), cv::Size(320, 240));
+        QCOMPARE(cv::norm(again.frame.rawLeft, first.frame.rawLeft, cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(again.frame.rawRight, first.frame.rawRight, cv::NORM_INF), 0.0);
+        QVERIFY(cv::norm(first.frame.rawLeft, first.frame.rawRight, cv::NORM_INF) > 0.0);
         pipeline.stop();
     }
 

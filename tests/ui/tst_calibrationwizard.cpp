@@ -1,9 +1,11 @@
 // The calibration dialog offscreen: the Bumblebee2 chessboard folder through the chooser seam,
 // the pairs listed and judged, a calibration off the GUI thread, its figures and preview, saving
-// and reading back; live pairs; the errors; closing while busy.
+// and reading back; live pairs, one at a time and collected automatically; the errors; closing
+// while busy.
 #include "core/CalibrationReader.h"
 #include "ui/CalibrationWizard.h"
 
+#include <QCheckBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -14,6 +16,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace stereoavoid;
@@ -23,6 +26,11 @@ namespace {
 const QString kBumblebee = STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard";
 const ChessboardSpec kBumblebeeBoard{cv::Size(6, 4), 0.030};
 constexpr int kTimeoutMs = 60000;
+
+cv::Mat readImage(const char *name)
+{
+    return cv::imread((kBumblebee + "/" + name + ".jpg").toStdString());
+}
 
 template <typename T>
 T *child(const QObject &parent, const char *name)
@@ -168,6 +176,78 @@ private slots:
         QVERIFY2(status.contains(QLatin1String("live 3: no 6x4 board found")), qPrintable(status));
         QVERIFY(!child<QPushButton>(wizard, "save")->isEnabled());
         QVERIFY(!wizard.saveTo(QStringLiteral("/tmp/never-written.yaml")));
+    }
+
+    void liveSourceOneAtATime()
+    {
+        CalibrationWizard wizard;
+        wizard.setBoard(kBumblebeeBoard);
+        auto *addLive = child<QPushButton>(wizard, "addLivePair");
+        auto *autoCollect = child<QCheckBox>(wizard, "autoCollect");
+        // Without a live source the buttons are off and asking gives a reason.
+        QVERIFY(!addLive->isEnabled());
+        QVERIFY(!autoCollect->isEnabled());
+        QVERIFY(!wizard.addLivePair());
+        QCOMPARE(wizard.lastError(), QStringLiteral("no live source"));
+
+        std::optional<CalibrationWizard::LiveFrame> newest;
+        wizard.setLiveSource([&] { return newest; });
+        QVERIFY(addLive->isEnabled());
+        QVERIFY(!wizard.addLivePair()); // the source has nothing yet
+        QVERIFY2(wizard.lastError().contains(QLatin1String("not delivered a frame")), qPrintable(wizard.lastError()));
+        QCOMPARE(wizard.pairCount(), 0);
+
+        newest = CalibrationWizard::LiveFrame{readImage("left01"), readImage("right01"), 41};
+        addLive->click();
+        QCOMPARE(wizard.pairCount(), 1);
+        QVERIFY(wizard.lastError().isEmpty());
+        // A copy was taken: the source may reuse its buffers.
+        newest->left.setTo(cv::Scalar::all(0));
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        QCOMPARE(wizard.acceptedCount(), 1);
+        const QString text = child<QListWidget>(wizard, "pairList")->item(0)->text();
+        QVERIFY2(text.startsWith(QLatin1String("live 1 (frame 41): accepted")), qPrintable(text));
+    }
+
+    void autoCollectKeepsNewViewsOnly()
+    {
+        CalibrationWizard wizard;
+        wizard.setBoard(kBumblebeeBoard);
+        wizard.setAutoCollectInterval(std::chrono::milliseconds(5));
+        // What the camera shows in turn: a board, the same frame again, a scene without a board,
+        // the board where it was, then two new views; the last frame stays (the source paused).
+        const std::vector<CalibrationWizard::LiveFrame> stream = {
+            {readImage("left01"), readImage("right01"), 0},
+            {readImage("left01"), readImage("right01"), 0},
+            {cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_left.jpg"),
+             cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_right.jpg"), 1},
+            {readImage("left01"), readImage("right01"), 2},
+            {readImage("left02"), readImage("right02"), 3},
+            {readImage("left03"), readImage("right03"), 4},
+        };
+        std::size_t asked = 0;
+        wizard.setLiveSource([&] { return std::optional(stream[std::min(asked++, stream.size() - 1)]); });
+        child<QCheckBox>(wizard, "autoCollect")->setChecked(true);
+        QVERIFY(wizard.isAutoCollecting());
+        QTRY_VERIFY_WITH_TIMEOUT(asked > stream.size() + 2 && !wizard.isBusy(), kTimeoutMs);
+
+        QCOMPARE(wizard.pairCount(), 3);
+        QCOMPARE(wizard.acceptedCount(), 3);
+        QCOMPARE(wizard.autoSkipped(), 2);
+        auto *list = child<QListWidget>(wizard, "pairList");
+        QCOMPARE(list->count(), 3);
+        int i = 0;
+        for (const char *frame : {"(frame 0)", "(frame 3)", "(frame 4)"})
+            QVERIFY2(list->item(i++)->text().contains(QLatin1String(frame)), qPrintable(list->item(i - 1)->text()));
+        const QString status = child<QLabel>(wizard, "status")->text();
+        QVERIFY2(status.contains(QLatin1String("2 collected frames dropped")), qPrintable(status));
+        QVERIFY2(status.contains(QLatin1String("(frame 2), the board stands where a kept pair has it")), qPrintable(status));
+
+        child<QCheckBox>(wizard, "autoCollect")->setChecked(false);
+        QVERIFY(!wizard.isAutoCollecting());
+        const std::size_t askedWhenStopped = asked;
+        QTest::qWait(50);
+        QCOMPARE(asked, askedWhenStopped);
     }
 
     void boardSizeMatchesNothing()

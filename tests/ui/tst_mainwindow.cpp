@@ -1,5 +1,6 @@
 // The operator window on the bundled sample: views, suggestion, tuning, shortcuts, bad input.
 #include "core/pipeline/Pipeline.h"
+#include "ui/CalibrationWizard.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
 #include "ui/SuggestionWidget.h"
@@ -7,11 +8,16 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QListWidget>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 using namespace stereoavoid;
 
@@ -118,6 +124,47 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() == paused + 1, 5000);
         QTest::keyClick(&window, Qt::Key_Space); // play again
         QVERIFY(!pipeline.isPaused());
+        pipeline.stop();
+    }
+
+    void theCalibrationWizardTakesRawLivePairs()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        // The chessboard pairs as a live folder, rectified with the sample's calibration: the
+        // wizard must get them as captured, not as rectified.
+        SourceChoice folder;
+        folder.spec = QStringLiteral("dir:" STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard");
+        folder.loop = true;
+        folder.framesPerSecond = 10.0;
+        QVERIFY(window.loadCalibration(QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml")));
+        QVERIFY(window.openSource(folder));
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        QTest::keyClick(&window, Qt::Key_Space); // pause, so that the newest frame stays put
+        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
+        window.renderNow();
+
+        CalibrationWizard *wizard = window.openCalibrationWizard();
+        QVERIFY(wizard->hasLiveSource());
+        wizard->setBoard(ChessboardSpec{cv::Size(6, 4), 0.030});
+        QVERIFY(wizard->addLivePair());
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard->isBusy(), 60000);
+        QCOMPARE(wizard->acceptedCount(), 1);
+        // The name carries the frame number; that frame's file, read raw, is what was detected.
+        const QString name = wizard->findChild<QListWidget *>(QStringLiteral("pairList"))->item(0)->text();
+        const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("frame (\\d+)")).match(name);
+        QVERIFY2(m.hasMatch(), qPrintable(name));
+        const PipelineResult shown = *window.shownResult();
+        QCOMPARE(QString::number(shown.frame.report.frame), m.captured(1));
+        const cv::Mat file = cv::imread(shown.frame.report.source);
+        QVERIFY(!file.empty());
+        QCOMPARE(cv::norm(shown.frame.rawLeft, file, cv::NORM_INF), 0.0);
+        cv::Mat rawGrey;
+        cv::cvtColor(shown.frame.rawLeft, rawGrey, cv::COLOR_BGR2GRAY);
+        QCOMPARE(rawGrey.size(), shown.frame.reference.size());
+        QVERIFY(cv::norm(rawGrey, shown.frame.reference, cv::NORM_L1) > 0.0); // the rectified one differs
+        wizard->close();
         pipeline.stop();
     }
 
