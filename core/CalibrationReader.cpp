@@ -1,5 +1,7 @@
 #include "core/CalibrationReader.h"
 
+#include "core/TriclopsCalibration.h"
+
 #include <Eigen/LU>
 
 #include <opencv2/core.hpp>
@@ -727,10 +729,67 @@ Expected<StereoCalibration> readBoofCv(const std::string &file, const cv::FileNo
     return c;
 }
 
+// ---- Point Grey Triclops ---------------------------------------------------------------------
+
+// The whole file, empty when it is missing or unreadable (openStorage then says why).
+std::string wholeFile(const std::string &file)
+{
+    std::error_code ec;
+    if (!fsys::is_regular_file(file, ec))
+        return {};
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return in ? buffer.str() : std::string();
+}
+
+// Triclops text is a keyword and its values a line, never YAML's "key:": the camera writes
+// Version first; a file without it is still recognised by its focal length and warp blocks.
+bool isTriclops(const std::string &text)
+{
+    std::istringstream in(text);
+    bool first = true, focalLength = false, warp = false;
+    for (std::string line; std::getline(in, line);) {
+        std::istringstream words(line);
+        std::string keyword;
+        if (!(words >> keyword) || keyword[0] == '#')
+            continue;
+        keyword.erase(std::remove(keyword.begin(), keyword.end(), '\0'), keyword.end());
+        if (first && keyword == "Version")
+            return true;
+        first = false;
+        focalLength = focalLength || keyword == "FocalLength";
+        warp = warp || keyword == "BeginWarp";
+        if (focalLength && warp)
+            return true;
+    }
+    return false;
+}
+
+bool hasCalExtension(const std::string &file)
+{
+    std::string extension = fsys::path(file).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return extension == ".cal";
+}
+
+Expected<StereoCalibration> readTriclops(const std::string &file, std::string text)
+{
+    auto parsed = parseTriclopsCalibration(text, file);
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    return triclopsRawCalibration(*parsed, std::move(text));
+}
+
 // ---- Dispatch --------------------------------------------------------------------------------
 
 Expected<StereoCalibration> readFile(const std::string &file)
 {
+    // Triclops text is not YAML: it must not reach the YAML parser, which would misread it.
+    if (std::string text = wholeFile(file);
+        text.find_first_not_of(" \t\r\n") != std::string::npos && (isTriclops(text) || hasCalExtension(file)))
+        return readTriclops(file, std::move(text));
     auto storage = openStorage(file);
     if (!storage)
         return std::unexpected(storage.error());
@@ -782,6 +841,17 @@ std::expected<void, std::string> writeCalibration(const StereoCalibration &calib
     const fsys::path folder = fsys::path(path).parent_path();
     if (!folder.empty() && !fsys::is_directory(folder, ec))
         return fail(path, "cannot be written: folder " + folder.string() + " does not exist");
+    if (calibration.warp) {
+        // Only the warp's own format holds it (a recording of raw frames needs it to replay
+        // rectified); readCalibration recognises that text whatever the file is named.
+        const std::string &text = calibration.warp->fileText();
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        out.close();
+        if (!out)
+            return fail(path, "cannot be written");
+        return {};
+    }
     try {
         const bool xml = fsys::path(path).extension() == ".xml";
         cv::FileStorage storage(path, cv::FileStorage::WRITE | (xml ? cv::FileStorage::FORMAT_XML

@@ -3,7 +3,9 @@
 #include <Eigen/Core>
 
 #include <expected>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace stereoavoid {
 
@@ -11,6 +13,30 @@ struct ImageSize {
     int width = 0;
     int height = 0;
     bool operator==(const ImageSize &) const = default;
+};
+
+// Pixel maps for cv::remap: for each pixel of the rectified image, row after row, the position
+// (x, y in pixels) of the raw image it is sampled from.
+struct RectificationMaps {
+    ImageSize size;
+    std::vector<float> x;
+    std::vector<float> y;
+};
+
+// A rectification that is not a pinhole model with lens distortion, such as Point Grey's
+// B-spline warps: it gives the maps itself. Immutable, so calibrations can share one.
+class RectificationWarp
+{
+public:
+    enum class Camera { Left, Right };
+
+    virtual ~RectificationWarp() = default;
+    // The maps of one camera for frames of `size` (raw and rectified alike). Errors name the
+    // calibration file and what is wrong (a warp it lacks, a size it cannot serve).
+    virtual std::expected<RectificationMaps, std::string> maps(Camera camera, ImageSize size) const = 0;
+    // The calibration file's own text, which readCalibration recognises: no other format holds
+    // the warp, so writeCalibration saves this.
+    virtual const std::string &fileText() const = 0;
 };
 
 // A calibrated stereo camera in OpenCV's stereoCalibrate convention: X_right = R X_left + T,
@@ -33,6 +59,10 @@ struct StereoCalibration {
     Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
 
     std::string source; // the file(s) it was read from, for messages
+
+    // Null: raw frames are rectified with K D R1 P1 (and K2 D2 R2 P2). Set: with its maps, and
+    // K D R1 R2 are unused; P1 P2 Q still give the rectified geometry.
+    std::shared_ptr<const RectificationWarp> warp;
 
     // Fills R1 R2 P1 P2 Q from K D R T with cv::stereoRectify (alpha 0, zero disparity).
     void computeRectification();

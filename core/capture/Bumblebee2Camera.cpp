@@ -4,7 +4,9 @@
 #include "core/capture/Dc1394Bus.h"
 #include "core/capture/LibDc1394Bus.h"
 
+#include <QDir>
 #include <QLoggingCategory>
+#include <QStandardPaths>
 
 #include <algorithm>
 #include <cctype>
@@ -536,10 +538,9 @@ private:
             text.resize(end);
         m_calibration = std::move(text);
 
-        if (m_options.calibrationFolder.empty())
-            return;
         std::error_code error;
-        const std::filesystem::path folder(m_options.calibrationFolder);
+        const std::filesystem::path folder(m_options.calibrationFolder.empty() ? defaultCalibrationFolder()
+                                                                               : m_options.calibrationFolder);
         std::filesystem::create_directories(folder, error);
         const std::filesystem::path path = folder / ("bumblebee2-" + m_originGuid + ".cal");
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -551,6 +552,16 @@ private:
         }
         m_calibrationPath = path.string();
         qCInfo(lcDc1394).noquote() << "factory calibration saved to" << QString::fromStdString(m_calibrationPath);
+    }
+
+    // Saved even when nobody asked, so that calibrationFile() always offers the camera's own
+    // calibration to rectify its frames.
+    static std::string defaultCalibrationFolder()
+    {
+        const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+        if (!cache.isEmpty())
+            return (cache + QStringLiteral("/calibration")).toStdString();
+        return (QDir::tempPath() + QStringLiteral("/stereo-avoid-calibration")).toStdString();
     }
 
     // Transmission off, capture stopped, camera freed: in that order, as libdc1394 wants.
@@ -647,6 +658,11 @@ std::string Bumblebee2Camera::factoryCalibration() const
 }
 
 std::string Bumblebee2Camera::factoryCalibrationPath() const
+{
+    return m_impl->calibrationPath();
+}
+
+std::string Bumblebee2Camera::calibrationFile() const
 {
     return m_impl->calibrationPath();
 }

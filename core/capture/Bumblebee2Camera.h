@@ -24,7 +24,9 @@ struct Bumblebee2Options {
     Bumblebee2Coding coding = Bumblebee2Coding::Colour;
     double frameRate = 0.0; // frames per second; 0: as fast as ISO 400 carries the full frame
     std::shared_ptr<Dc1394Bus> bus; // none: the real bus (LibDc1394Bus)
-    std::string calibrationFolder;  // where the factory .cal text is saved; empty: not saved
+    // Where the factory .cal text is saved; empty: the user's cache folder (calibration/ in
+    // QStandardPaths' CacheLocation, or stereo-avoid-calibration in the temporary folder).
+    std::string calibrationFolder;
 
     // Reconnection: after this many timeouts or errors in a row the camera is closed and
     // opened again, waiting initialBackoff, doubled each failed attempt up to maxBackoff.
@@ -59,8 +61,11 @@ public:
     // The Triclops .cal text stored in the camera, read on the first successful open; empty
     // when the camera holds none or it could not be read.
     std::string factoryCalibration() const;
-    // Where that text was saved, empty when no folder was given or saving failed.
+    // Where that text was saved, empty when the camera holds none or saving failed.
     std::string factoryCalibrationPath() const;
+    // The same: the camera's own calibration comes with its frames, so that they are rectified
+    // with it unless the user names another.
+    std::string calibrationFile() const override;
     // The opened camera's GUID, 0 before the first open.
     std::uint64_t guid() const;
 

@@ -1,5 +1,6 @@
 stereoavoid_add_test(tst_bumblebeeimage SOURCES tst_bumblebeeimage.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_bumblebee2camera SOURCES tst_bumblebee2camera.cpp LIBRARIES StereoAvoid::Core)
+target_compile_definitions(tst_bumblebee2camera PRIVATE STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")
 stereoavoid_add_test(tst_stereopairlisting SOURCES tst_stereopairlisting.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_stereopairlisting PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_filesources SOURCES tst_filesources.cpp LIBRARIES StereoAvoid::Core)

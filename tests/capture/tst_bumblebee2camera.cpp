@@ -1,10 +1,12 @@
 // The Bumblebee2 driver against a simulated IEEE-1394 bus: choosing the camera, configuring
 // it, streaming, timeouts, corrupt frames, unplugging, close() from another thread and the
 // factory calibration; and the real libdc1394 bus on a machine without a camera.
+#include "core/CalibrationReader.h"
 #include "core/capture/Bumblebee2Camera.h"
 #include "core/capture/BumblebeeImage.h"
 #include "core/capture/Dc1394Bus.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -274,6 +277,9 @@ private:
 };
 
 const char kCalibration[] = "# Triclops calibration, serial 7654321\nbaseline 0.120023\nfocal 0.8134\n";
+// A real Bumblebee2's factory calibration, from the shared data beside the repository (it
+// states no licence, so the project does not copy it).
+const QString kTriclops = STEREOAVOID_SHARED_DATA "/bumblebee2_triclops/triclops.cal";
 
 void storeCalibration(FakeDc1394Bus &bus, const std::string &text)
 {
@@ -387,7 +393,18 @@ class TestBumblebee2Camera : public QObject
 {
     Q_OBJECT
 
+    // The cameras save their factory calibration in the cache folder unless told otherwise:
+    // here, not in the home folder.
+    QTemporaryDir m_cache;
+
 private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_cache.isValid());
+        // Set before any thread runs; QStandardPaths reads it on every call.
+        qputenv("XDG_CACHE_HOME", m_cache.path().toLocal8Bit());
+    }
+
     void guidText_data()
     {
         QTest::addColumn<QString>("text");
@@ -796,6 +813,55 @@ private slots:
         QCOMPARE(saved.str(), std::string(kCalibration));
     }
 
+    // The real factory calibration, read from the camera's memory, is the calibration that comes
+    // with its frames: readCalibration takes it as Point Grey's warps and geometry.
+    void factoryCalibrationRectifies()
+    {
+        QFile file(kTriclops);
+        if (!file.open(QIODevice::ReadOnly))
+            QSKIP(qPrintable(kTriclops + " is not there (shared data beside the repository)"));
+        const std::string text = file.readAll().toStdString();
+        QTemporaryDir folder;
+        QVERIFY(folder.isValid());
+        auto bus = bumblebeeBus();
+        storeCalibration(*bus, text);
+        Bumblebee2Options options = optionsFor(bus);
+        options.calibrationFolder = folder.path().toStdString();
+        Bumblebee2Camera camera(options);
+        QVERIFY(camera.calibrationFile().empty()); // nothing read before the first open
+        QVERIFY(camera.open());
+        QCOMPARE(camera.factoryCalibration(), text);
+        const std::string calibrationFile = camera.calibrationFile();
+        QVERIFY(!calibrationFile.empty());
+        QCOMPARE(calibrationFile, camera.factoryCalibrationPath());
+        const FrameSource &source = camera; // what the app asks after opening the source
+        QCOMPARE(source.calibrationFile(), calibrationFile);
+
+        const auto c = readCalibration(calibrationFile);
+        QVERIFY2(c, c ? "" : c.error().c_str());
+        QVERIFY2(std::abs(c->focalLength() - 819.45) < 0.01, qPrintable(QString::number(c->focalLength())));
+        QVERIFY(std::abs(c->baseline() - 0.120022) < 1e-9);
+        QVERIFY(c->imageSize == (ImageSize{1024, 768}));
+        QVERIFY(c->warp);
+        camera.close();
+        QCOMPARE(camera.calibrationFile(), calibrationFile); // kept for a reopen
+    }
+
+    // With no folder given it is still saved, in the cache folder, so that a live camera is
+    // always rectified with its own calibration.
+    void factoryCalibrationSavedByDefault()
+    {
+        auto bus = bumblebeeBus();
+        Bumblebee2Camera camera(optionsFor(bus));
+        QVERIFY(camera.open());
+        const QString path = QString::fromStdString(camera.calibrationFile());
+        QVERIFY2(path.startsWith(m_cache.path() + '/') && path.endsWith(QLatin1String("/calibration/bumblebee2-00b09d0100a1b2c3.cal")),
+                 qPrintable(path));
+        QFile saved(path);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QCOMPARE(saved.readAll(), QByteArray(kCalibration));
+    }
+
     void noFactoryCalibration()
     {
         auto bus = bumblebeeBus();
@@ -807,6 +873,7 @@ private slots:
         QVERIFY(camera.open()); // capture does not depend on it
         QVERIFY(camera.factoryCalibration().empty());
         QVERIFY(camera.factoryCalibrationPath().empty());
+        QVERIFY(camera.calibrationFile().empty()); // frames are taken as they come
     }
 
     // This machine has no FireWire hardware: the real bus must say so, not crash.

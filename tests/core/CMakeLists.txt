@@ -6,7 +6,8 @@ stereoavoid_add_test(tst_framereport SOURCES tst_framereport.cpp LIBRARIES Stere
 stereoavoid_add_test(tst_stereocalibration SOURCES tst_stereocalibration.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_calibrationreader SOURCES tst_calibrationreader.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_stereocalibration PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-target_compile_definitions(tst_calibrationreader PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(tst_calibrationreader PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")
 stereoavoid_add_test(tst_settingsjson SOURCES tst_settingsjson.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_windowhistogram SOURCES tst_windowhistogram.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_profilefile SOURCES tst_profilefile.cpp LIBRARIES StereoAvoid::Core)

@@ -1,5 +1,5 @@
-// Reading stereo calibrations (BoofCV, OpenCV stereo_calib, ROS camera_info pairs), writing them,
-// and the messages for files that are missing, empty or wrong.
+// Reading stereo calibrations (BoofCV, OpenCV stereo_calib, ROS camera_info pairs, Point Grey's
+// Triclops .cal), writing them, and the messages for files that are missing, empty or wrong.
 #include "core/CalibrationReader.h"
 #include "core/StereoCalibration.h"
 
@@ -20,6 +20,8 @@ namespace {
 const QString kBumblebeeSample = STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml";
 const QString kBumblebeeData = STEREOAVOID_TESTS_DATA "/bumblebee2-chessboard/stereo.yaml";
 const QString kOpenCvRun = STEREOAVOID_TESTS_DATA "/opencv-chessboard/calibration_run_dparksports";
+// A real Bumblebee2 factory calibration, read from the shared data (it states no licence).
+const QString kTriclops = STEREOAVOID_SHARED_DATA "/bumblebee2_triclops/triclops.cal";
 
 // rightToLeft of the Bumblebee2 stereo.yaml, copied from the file.
 Eigen::Matrix3d boofRotation()
@@ -348,6 +350,89 @@ private slots:
         QVERIFY(!written);
         QVERIFY2(QString::fromStdString(written.error()).contains("/nonexistent-folder/calibration.yml"),
                  written.error().c_str());
+    }
+
+    // The Triclops file is recognised by its content, whatever its name, and written back as
+    // the same text (only it holds the warps), so that a recording of raw frames replays rectified.
+    void triclopsRoundTrip()
+    {
+        QFile file(kTriclops);
+        if (!file.open(QIODevice::ReadOnly))
+            QSKIP(qPrintable(kTriclops + " is not there (shared data beside the repository)"));
+        const QByteArray text = file.readAll();
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString named = dir.filePath(QStringLiteral("factory.txt"));
+        QVERIFY(writeFile(named, text));
+        const auto c = readCalibration(named.toStdString());
+        QVERIFY2(c, why(c));
+        QVERIFY(c->warp);
+        QVERIFY(std::abs(c->focalLength() - 819.45) < 0.01);
+
+        const QString written = dir.filePath(QStringLiteral("calibration.yaml")); // as a recording names it
+        const auto saved = writeCalibration(*c, written.toStdString());
+        QVERIFY2(saved, saved ? "" : saved.error().c_str());
+        QFile back(written);
+        QVERIFY(back.open(QIODevice::ReadOnly));
+        QCOMPARE(back.readAll(), text);
+        const auto again = readCalibration(written.toStdString());
+        QVERIFY2(again, why(again));
+        QVERIFY(again->warp);
+        verifySame(*again, *c, 0.0);
+    }
+
+    void triclopsErrors_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QStringList>("message");
+        QFile file(kTriclops);
+        if (!file.open(QIODevice::ReadOnly))
+            QSKIP(qPrintable(kTriclops + " is not there (shared data beside the repository)"));
+        const QByteArray text = file.readAll();
+        const QByteArray header = text.left(text.indexOf("BeginCamera"));
+        const QByteArray cameras = text.left(text.indexOf("# Right forward X warp"));
+
+        QTest::newRow("a .cal cut before its cameras")
+            << "camera.cal" << header << QStringList{"camera.cal", "no left camera", "Position -1 0 0"};
+        QTest::newRow("a .cal cut before its warps")
+            << "camera.cal" << cameras
+            << QStringList{"camera.cal", "camera 2 (left) names forward X warp 2, which the file does not hold"};
+        QTest::newRow("a .cal cut inside a warp")
+            << "camera.cal" << text.left(text.indexOf("EndWarp"))
+            << QStringList{"camera.cal", "BeginWarp without EndWarp"};
+        QTest::newRow("a coefficient that is not a number")
+            << "camera.cal" << QByteArray(text).replace("0.0655187", "0.06551x7")
+            << QStringList{"camera.cal:", "a coefficient of warp 0, \"0.06551x7\", is not a number"};
+        // The same number of coefficients, arranged otherwise: the knots no longer fit.
+        QTest::newRow("a warp whose knots do not fit its coefficients")
+            << "camera.cal" << QByteArray(text).replace("NumberCoefs 8 8", "NumberCoefs 16 4")
+            << QStringList{"camera.cal", "warp 3 (Left forward Y warp)", "12 knots in KnotsX, 16 coefficients need 20"};
+        QTest::newRow("a warp too small for a cubic B-spline")
+            << "camera.cal" << QByteArray(text).replace("NumberCoefs 9 9", "NumberCoefs 27 3")
+            << QStringList{"camera.cal", "warp 2 (Left forward X warp)", "NumberCoefs 27 3 is too few"};
+        QTest::newRow("recognised by its content under another name")
+            << "calibration.yaml" << cameras << QStringList{"calibration.yaml", "names forward X warp 2"};
+        QTest::newRow("a .cal that is not Triclops text")
+            << "camera.cal" << QByteArray("%YAML:1.0\nname: chair\n")
+            << QStringList{"camera.cal", "not a Triclops calibration file"};
+    }
+
+    void triclopsErrors()
+    {
+        QFETCH(QString, file);
+        QFETCH(QByteArray, content);
+        QFETCH(QStringList, message);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QVERIFY(writeFile(dir.filePath(file), content));
+        const auto c = readCalibration(dir.filePath(file).toStdString());
+        QVERIFY2(!c, "a bad calibration must not be read");
+        const QString text = QString::fromStdString(c.error());
+        qInfo("%s", qPrintable(text));
+        QVERIFY2(text.startsWith(dir.filePath(file)), qPrintable(text));
+        for (const QString &part : message)
+            QVERIFY2(text.contains(part), qPrintable(QString("'%1' not in: %2").arg(part, text)));
     }
 
     void errors_data()

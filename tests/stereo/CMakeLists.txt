@@ -1,7 +1,8 @@
 stereoavoid_add_test(tst_stereomatcher SOURCES tst_stereomatcher.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_stereomatcher PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_rectifier SOURCES tst_rectifier.cpp LIBRARIES StereoAvoid::Core)
-target_compile_definitions(tst_rectifier PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(tst_rectifier PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")
 stereoavoid_add_test(tst_stereoprocessor SOURCES tst_stereoprocessor.cpp LIBRARIES StereoAvoid::Core)
 stereoavoid_add_test(tst_stereocalibrator SOURCES tst_stereocalibrator.cpp LIBRARIES StereoAvoid::Core)
 target_compile_definitions(tst_stereocalibrator PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")

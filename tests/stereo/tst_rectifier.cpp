@@ -1,7 +1,9 @@
 // Rectification of real chessboard pairs with their calibrations: after it, matching corners share
-// a row. Also the pass-through of rectified pairs and the size checks.
+// a row. Point Grey's B-spline warps (a Bumblebee2's factory .cal) on synthetic raw frames. Also
+// the pass-through of rectified pairs and the size checks.
 #include "core/CalibrationReader.h"
 #include "core/Rectifier.h"
+#include "core/TriclopsCalibration.h"
 
 #include <QFile>
 #include <QTest>
@@ -15,6 +17,76 @@
 using namespace stereoavoid;
 
 namespace {
+
+const QString kTriclops = STEREOAVOID_SHARED_DATA "/bumblebee2_triclops/triclops.cal";
+
+// Soft lines one pixel wide (a Gaussian across them), every `spacing` pixels from `first`, along
+// rows (horizontal lines) or columns: their centroids locate them to a small fraction of a pixel.
+cv::Mat1f linePattern(cv::Size size, bool horizontal, int first, int spacing)
+{
+    cv::Mat1f pattern(size, 0.0f);
+    for (int y = 0; y < size.height; ++y) {
+        for (int x = 0; x < size.width; ++x) {
+            const int along = horizontal ? y : x;
+            const int offset = ((along - first) % spacing + spacing) % spacing;
+            const int distance = std::min(offset, spacing - offset);
+            pattern(y, x) = 255.0f * std::exp(-0.5f * float(distance * distance) / (1.2f * 1.2f));
+        }
+    }
+    return pattern;
+}
+
+// What the raw camera sees of a rectified scene: each raw pixel samples the scene where the
+// inverse warp puts it.
+cv::Mat rawThroughInverseWarp(const TriclopsCalibration &calibration, const TriclopsCamera &camera,
+                              const cv::Mat1f &rectified)
+{
+    const ImageSize size{rectified.cols, rectified.rows};
+    auto maps = triclopsWarpMaps(calibration, camera, size, TriclopsWarpDirection::RawToRectified);
+    if (!maps)
+        return {};
+    const cv::Mat x(rectified.size(), CV_32FC1, maps->x.data()), y(rectified.size(), CV_32FC1, maps->y.data());
+    cv::Mat raw;
+    cv::remap(rectified, raw, x, y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    raw.convertTo(raw, CV_8U);
+    return raw;
+}
+
+// Where each line is found, every 8th column (or row) across the image: the largest and mean
+// distance of its centroid from where it was drawn, leaving out a margin (a fraction of the
+// image) on every side.
+struct LineError {
+    double max = 0.0;
+    double mean = 0.0;
+};
+
+LineError lineError(const cv::Mat &image, bool horizontal, int first, int spacing, double margin = 0.0)
+{
+    const int across = horizontal ? image.rows : image.cols; // the coordinate the lines are at
+    const int along = horizontal ? image.cols : image.rows;
+    const int acrossMargin = int(margin * across), alongMargin = int(margin * along);
+    LineError e;
+    double sum = 0.0;
+    int count = 0;
+    for (int line = first; line + 6 < across - acrossMargin; line += spacing) {
+        if (line - 6 < acrossMargin)
+            continue;
+        for (int t = std::max(4, alongMargin); t < along - std::max(4, alongMargin); t += 8) {
+            double weight = 0.0, moment = 0.0;
+            for (int d = -6; d <= 6; ++d) {
+                const double v = horizontal ? image.at<uchar>(line + d, t) : image.at<uchar>(t, line + d);
+                weight += v;
+                moment += v * d;
+            }
+            const double error = weight > 0.0 ? std::abs(moment / weight) : 6.0; // no line: as far as seen
+            e.max = std::max(e.max, error);
+            sum += error;
+            ++count;
+        }
+    }
+    e.mean = count ? sum / count : 1e9;
+    return e;
+}
 
 std::vector<cv::Point2f> corners(const cv::Mat &image, cv::Size pattern)
 {
@@ -123,6 +195,105 @@ private slots:
         QVERIFY2(after.pairs >= minimumPairs, qPrintable(QString::number(after.pairs)));
         QVERIFY2(after.meanAbsDy < 0.5, qPrintable(QString::number(after.meanAbsDy)));
         QVERIFY(after.meanAbsDy < before.meanAbsDy);
+    }
+
+    // Raw frames made by looking at straight lines through the inverse warps come out of the
+    // rectifier with the lines straight and where they were drawn.
+    void triclopsWarpsStraightenLines_data()
+    {
+        QTest::addColumn<bool>("horizontal");
+        QTest::newRow("horizontal lines (rows)") << true;
+        QTest::newRow("vertical lines (columns)") << false;
+    }
+
+    void triclopsWarpsStraightenLines()
+    {
+        QFETCH(bool, horizontal);
+        if (!QFile::exists(kTriclops))
+            QSKIP(qPrintable(kTriclops + " is not there (shared data beside the repository)"));
+        const auto triclops = readTriclopsCalibration(kTriclops.toStdString());
+        QVERIFY2(triclops, triclops ? "" : triclops.error().c_str());
+        const auto c = readCalibration(kTriclops.toStdString());
+        QVERIFY2(c, c ? "" : c.error().c_str());
+        QVERIFY(c->warp);
+
+        const cv::Size size(1024, 768);
+        constexpr int first = 20, spacing = 40;
+        const cv::Mat1f scene = linePattern(size, horizontal, first, spacing);
+        const cv::Mat rawLeft = rawThroughInverseWarp(*triclops, *triclops->leftCamera(), scene);
+        const cv::Mat rawRight = rawThroughInverseWarp(*triclops, *triclops->rightCamera(), scene);
+        QVERIFY(!rawLeft.empty() && !rawRight.empty());
+
+        Rectifier rectifier;
+        rectifier.setCalibration(*c);
+        cv::Mat left, right;
+        const auto done = rectifier.rectify(rawLeft, rawRight, left, right);
+        QVERIFY2(done, done ? "" : done.error().c_str());
+        QCOMPARE(left.size(), size);
+
+        // The rectified frames show the scene again; the raw ones, bent by the lens, do not.
+        cv::Mat1f leftF, rightF, rawF;
+        left.convertTo(leftF, CV_32F);
+        right.convertTo(rightF, CV_32F);
+        rawRight.convertTo(rawF, CV_32F);
+        const double rawDifference = cv::norm(rawF, scene, cv::NORM_L1) / double(scene.total());
+        const double leftDifference = cv::norm(leftF, scene, cv::NORM_L1) / double(scene.total());
+        const double rightDifference = cv::norm(rightF, scene, cv::NORM_L1) / double(scene.total());
+
+        const LineError rawError = lineError(rawRight, horizontal, first, spacing);
+        const LineError leftError = lineError(left, horizontal, first, spacing);
+        const LineError rightError = lineError(right, horizontal, first, spacing);
+        const LineError leftInner = lineError(left, horizontal, first, spacing, 0.05);
+        const LineError rightInner = lineError(right, horizontal, first, spacing, 0.05);
+        qInfo("%s lines, mean |image - scene|: raw %.1f, rectified left %.2f, right %.2f grey levels; distance from "
+              "where drawn: raw mean %.2f px; rectified left max %.3f (%.3f inside a 5 %% margin) mean %.3f px, "
+              "right max %.3f (%.3f) mean %.3f px",
+              horizontal ? "horizontal" : "vertical", rawDifference, leftDifference, rightDifference, rawError.mean,
+              leftError.max, leftInner.max, leftError.mean, rightError.max, rightInner.max, rightError.mean);
+        QVERIFY2(rawDifference > 20.0, qPrintable(QString::number(rawDifference)));
+        QVERIFY2(rawError.mean > 1.0, qPrintable(QString::number(rawError.mean))); // the raw lines are elsewhere
+        for (const double d : {leftDifference, rightDifference})
+            QVERIFY2(d < 4.0, qPrintable(QString::number(d)));
+        // The scene was warped to raw with the inverse warps, least exact at the corners (see
+        // tst_triclopscalibration): that error dominates these figures, not the rectifier's.
+        for (const LineError &e : {leftError, rightError}) {
+            QVERIFY2(e.max < 1.0, qPrintable(QString::number(e.max)));
+            QVERIFY2(e.mean < 0.1, qPrintable(QString::number(e.mean)));
+        }
+        for (const LineError &e : {leftInner, rightInner})
+            QVERIFY2(e.max < 0.4, qPrintable(QString::number(e.max)));
+
+        // The maps are kept for the next pair of the same size: same result.
+        cv::Mat again, againRight;
+        QVERIFY(rectifier.rectify(rawLeft, rawRight, again, againRight));
+        QCOMPARE(cv::norm(again, left, cv::NORM_INF), 0.0);
+    }
+
+    // The BoofCV Bumblebee2 images are 640x480 frames of another camera: the 1024x768 factory
+    // calibration says so instead of rectifying them.
+    void triclopsCalibrationRefusesOtherFrames()
+    {
+        if (!QFile::exists(kTriclops))
+            QSKIP(qPrintable(kTriclops + " is not there (shared data beside the repository)"));
+        const auto c = readCalibration(kTriclops.toStdString());
+        QVERIFY2(c, c ? "" : c.error().c_str());
+        cv::Mat rawLeft = cv::imread(STEREOAVOID_SHARED_DATA "/bumblebee2_boofcv/pairs_unrectified/chair01_left.jpg");
+        cv::Mat rawRight = cv::imread(STEREOAVOID_SHARED_DATA "/bumblebee2_boofcv/pairs_unrectified/chair01_right.jpg");
+        if (rawLeft.empty() || rawRight.empty()) {
+            rawLeft = cv::Mat1b(480, 640, uchar(0));
+            rawRight = rawLeft.clone();
+        }
+        QCOMPARE(rawLeft.size(), cv::Size(640, 480));
+        Rectifier rectifier;
+        rectifier.setCalibration(*c);
+        cv::Mat left, right;
+        const auto wrong = rectifier.rectify(rawLeft, rawRight, left, right);
+        QVERIFY(!wrong);
+        const QString message = QString::fromStdString(wrong.error());
+        qInfo("%s", qPrintable(message));
+        QVERIFY2(message.startsWith(kTriclops) && message.contains(QLatin1String("1024x768"))
+                     && message.contains(QLatin1String("640x480")),
+                 qPrintable(message));
     }
 
     void withoutCalibrationPairsPassThrough()
