@@ -10,12 +10,10 @@
 #include "core/ParameterTable.h"
 #include "core/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
-#include "core/teleop/SuggestionStabilizer.h"
-#include "core/teleop/SuggestionStream.h"
 #include "core/capture/SourceFactory.h"
+#include "core/teleop/SuggestionLink.h"
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QTimer>
 #include <QFileInfo>
@@ -225,17 +223,17 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     auto sweep = openSweep(options, plot);
     if (!sweep)
         return fail(sweep.error());
-    std::unique_ptr<SuggestionStream> stream;
+    // Hysteresis, the watchdog and the stream, as in the operator window.
+    SuggestionLink link;
+    link.setMethod(settings.decision.method);
     if (!options.udpTarget.isEmpty()) {
-        auto opened = SuggestionStream::open(options.udpTarget.toStdString());
-        if (!opened)
-            return fail(Failure{ExitBadUsage, QString::fromStdString(opened.error())});
-        stream = std::move(*opened);
+        if (auto started = link.startStreaming(options.udpTarget.toStdString()); !started)
+            return fail(Failure{ExitBadUsage, QStringLiteral("--udp: ") + QString::fromStdString(started.error())});
     }
-    SuggestionStabilizer stabilizer(StabilizerOptions{options.holdFrames, options.holdMs});
-    QElapsedTimer sinceResult;
-    sinceResult.start();
-    bool stale = false;
+    QObject::connect(&link, &SuggestionLink::watchdogFired, &link,
+                     [&err](const QString &why) { err << "stereo-avoid: stop: " << why << Qt::endl; });
+    QObject::connect(&link, &SuggestionLink::streamError, &link,
+                     [&err](const QString &message) { err << "stereo-avoid: --udp: " << message << Qt::endl; });
     const bool sequence = options.frames != 1 && !options.hasPair();
     QEventLoop loop;
     int exitCode = ExitDone;
@@ -255,22 +253,7 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
         }
         if (auto failed = saveOutputs(options, result.frame, sequence))
             return finish(fail(*failed));
-        sinceResult.restart();
-        stale = false;
-        const FrameReport &r = result.frame.report;
-        const Direction held = stabilizer.update(r.decision.suggestion, result.frame.captureTimestampUs / 1000);
-        if (stream) {
-            SuggestionMessage m;
-            m.sequence = r.frame;
-            m.timestampUs = result.frame.captureTimestampUs;
-            m.suggestion = std::string(toString(held));
-            m.raw = std::string(toString(r.decision.suggestion));
-            m.method = std::string(toString(r.parameters.method));
-            m.windows = r.decision.summaries;
-            m.latencyMs = result.measurements.latencyMs;
-            if (auto sent = stream->send(m); !sent)
-                err << "stereo-avoid: " << QString::fromStdString(sent.error()) << Qt::endl;
-        }
+        link.feed(result.frame, result.measurements.latencyMs);
         if (*sweep) {
             if (auto added = (*sweep)->add(result.frame); !added)
                 return finish(fail(badInput(added.error())));
@@ -302,25 +285,7 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
             finish(ExitDone);
     });
     idleCheck.start(20);
-    // The watchdog: no fresh result in time and the robot is told to stop, and why.
-    QTimer watchdog;
-    if (options.staleMs > 0) {
-        QObject::connect(&watchdog, &QTimer::timeout, &loop, [&] {
-            if (stale || sinceResult.elapsed() < options.staleMs)
-                return;
-            stale = true;
-            const QString why = QStringLiteral("no fresh result for %1 ms").arg(sinceResult.elapsed());
-            err << "stereo-avoid: stop: " << why << Qt::endl;
-            if (stream) {
-                SuggestionMessage m;
-                m.suggestion = "stop";
-                m.reason = why.toStdString();
-                m.method = std::string(toString(options.settings.decision.method));
-                (void)stream->send(m);
-            }
-        });
-        watchdog.start(static_cast<int>(std::max<long long>(10, options.staleMs / 4)));
-    }
+    link.setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
     pipeline.start();
     loop.exec();
     pipeline.stop();

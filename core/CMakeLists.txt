@@ -23,6 +23,7 @@ add_library(stereoavoid_core STATIC
     SettingsJson.h SettingsJson.cpp
     ProfileFile.h ProfileFile.cpp
     WindowHistogram.h WindowHistogram.cpp
+    NearestObstacle.h NearestObstacle.cpp
     ParameterTable.h ParameterTable.cpp
     FrameReport.h FrameReport.cpp
     ReportWriter.h ReportWriter.cpp
@@ -41,6 +42,7 @@ add_library(stereoavoid_core STATIC
     capture/SourceFactory.h capture/SourceFactory.cpp
     teleop/SuggestionStabilizer.h teleop/SuggestionStabilizer.cpp
     teleop/SuggestionStream.h teleop/SuggestionStream.cpp
+    teleop/SuggestionLink.h teleop/SuggestionLink.cpp
     pipeline/LatestSlot.h
     pipeline/Pipeline.h pipeline/Pipeline.cpp
     capture/Dc1394Bus.h

@@ -16,7 +16,7 @@ std::expected<std::unique_ptr<SuggestionStream>, std::string> SuggestionStream::
     bool ok = false;
     const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
     if (colon <= 0 || !ok || port == 0 || port > 65535)
-        return std::unexpected("--udp: '" + hostAndPort + "' is not HOST:PORT with a port from 1 to 65535");
+        return std::unexpected("'" + hostAndPort + "' is not HOST:PORT with a port from 1 to 65535");
     QString host = text.left(colon);
     if (host.startsWith(QLatin1Char('[')) && host.endsWith(QLatin1Char(']')))
         host = host.mid(1, host.size() - 2);
@@ -25,7 +25,7 @@ std::expected<std::unique_ptr<SuggestionStream>, std::string> SuggestionStream::
     if (!stream->m_host.setAddress(host)) {
         const QHostInfo info = QHostInfo::fromName(host);
         if (info.addresses().isEmpty())
-            return std::unexpected("--udp: cannot resolve '" + host.toStdString() + "': " + info.errorString().toStdString());
+            return std::unexpected("cannot resolve '" + host.toStdString() + "': " + info.errorString().toStdString());
         stream->m_host = info.addresses().constFirst();
     }
     stream->m_port = static_cast<quint16>(port);
@@ -57,7 +57,7 @@ std::expected<void, std::string> SuggestionStream::send(const SuggestionMessage 
 {
     const QByteArray datagram = encode(message);
     if (m_socket.writeDatagram(datagram, m_host, m_port) != datagram.size())
-        return std::unexpected("--udp: sending failed: " + m_socket.errorString().toStdString());
+        return std::unexpected("sending to " + m_host.toString().toStdString() + ":" + std::to_string(m_port) + " failed: " + m_socket.errorString().toStdString());
     return {};
 }
 
