@@ -3,6 +3,7 @@
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
+#include "ui/TeleopPanel.h"
 
 namespace stereoavoid {
 
@@ -27,6 +28,13 @@ std::expected<void, std::string> startSource(MainWindow &window, Pipeline &pipel
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
     if (!window.openSource(choice))
         return std::unexpected(window.sourcePanel()->lastMessage().toStdString());
+
+    // Given on the command line, the hold and the watchdog replace the ones the window remembers;
+    // the stream starts only when asked for.
+    if (options.holdFrames > 0 || options.holdMs > 0 || options.staleMs > 0)
+        window.teleopPanel()->setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
+    if (!options.udpTarget.isEmpty() && !window.teleopPanel()->startStreaming(options.udpTarget))
+        return std::unexpected("--udp: " + window.teleopPanel()->lastError().toStdString());
 
     if (options.thresholdMetres) {
         if (!window.calibration())

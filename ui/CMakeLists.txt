@@ -18,6 +18,8 @@ add_library(stereoavoid_ui STATIC
     FractionBar.h FractionBar.cpp
     ParameterPanel.h ParameterPanel.cpp
     CalibrationWizard.h CalibrationWizard.cpp
+    TeleopPanel.h TeleopPanel.cpp
+    TeleopView.h TeleopView.cpp
 )
 add_library(StereoAvoid::Ui ALIAS stereoavoid_ui)
 target_link_libraries(stereoavoid_ui

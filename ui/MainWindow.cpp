@@ -2,6 +2,7 @@
 
 #include "core/CalibrationReader.h"
 #include "core/SettingsJson.h"
+#include "core/NearestObstacle.h"
 #include "core/WindowHistogram.h"
 #include "core/capture/SourceFactory.h"
 #include "ui/CalibrationWizard.h"
@@ -12,6 +13,8 @@
 #include "ui/ParameterPanel.h"
 #include "ui/SuggestionTimeline.h"
 #include "ui/SuggestionWidget.h"
+#include "ui/TeleopPanel.h"
+#include "ui/TeleopView.h"
 #include "ui/UiSettings.h"
 #include "ui/WindowOverlayView.h"
 #include "ui/WindowStatsPanel.h"
@@ -82,6 +85,11 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     connect(&m_displayTick, &QTimer::timeout, this, &MainWindow::render);
 
     connect(&m_pipeline, &Pipeline::resultReady, this, &MainWindow::onResult);
+    connect(&m_link, &SuggestionLink::stateChanged, this, [this](const TeleopState &state) {
+        m_suggestion->setTeleopState(state);
+        if (m_teleopView)
+            m_teleopView->setTeleopState(state);
+    });
     connect(&m_pipeline, &Pipeline::sourceStatusChanged, m_sourcePanel, &SourcePanel::setStatus);
     connect(&m_pipeline, &Pipeline::errorOccurred, this, [this](const QString &message) {
         m_sourcePanel->setMessage(message, true);
@@ -185,6 +193,10 @@ void MainWindow::buildDocks()
         m_sourcePanel->setMessage(tr("recording into %1").arg(folder), false);
     });
 
+    m_teleopPanel = new TeleopPanel(m_link, this);
+    auto *teleopDock = dock(tr("Teleoperation"), QStringLiteral("teleopDock"), m_teleopPanel, this);
+    connect(m_teleopPanel, &TeleopPanel::teleopViewRequested, this, &MainWindow::openTeleopView);
+
     m_histogram = new DisparityHistogram(this);
     m_histogram->setObjectName(QStringLiteral("histogram"));
     auto *histogramDock = dock(tr("Histograms"), QStringLiteral("histogramDock"), m_histogram, this);
@@ -194,6 +206,7 @@ void MainWindow::buildDocks()
     addDockWidget(Qt::LeftDockWidgetArea, sourceDock);
     tabifyDockWidget(sourceDock, tuningDock);
     tabifyDockWidget(tuningDock, histogramDock);
+    tabifyDockWidget(histogramDock, teleopDock);
     sourceDock->raise();
     resizeDocks({sourceDock}, {300}, Qt::Horizontal);
 
@@ -236,6 +249,8 @@ void MainWindow::buildMenusAndShortcuts()
     QAction *fullScreen = view->addAction(tr("&Full screen"));
     fullScreen->setShortcut(Qt::Key_F11);
     connect(fullScreen, &QAction::triggered, this, [this] { setWindowState(windowState() ^ Qt::WindowFullScreen); });
+    QAction *teleop = view->addAction(tr("T&eleoperation view"), this, &MainWindow::openTeleopView);
+    teleop->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     view->addSeparator();
     for (QDockWidget *d : findChildren<QDockWidget *>())
         view->addAction(d->toggleViewAction());
@@ -277,6 +292,13 @@ void MainWindow::restoreUiState()
     if (m_layoutChosen)
         setStacked(settings.value(UiSettings::kStacked).toBool());
     m_tintAction->setChecked(settings.value(UiSettings::kTintAbove, true).toBool());
+    TeleopOptions teleop;
+    teleop.hold.holdFrames = settings.value(UiSettings::kHoldFrames, 0).toInt();
+    teleop.hold.holdMs = settings.value(UiSettings::kHoldMs, 0).toLongLong();
+    teleop.staleMs = settings.value(UiSettings::kStaleMs, 0).toLongLong();
+    m_teleopPanel->setOptions(teleop);
+    if (settings.contains(UiSettings::kUdpTarget))
+        m_teleopPanel->setTarget(settings.value(UiSettings::kUdpTarget).toString());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -287,6 +309,12 @@ void MainWindow::closeEvent(QCloseEvent *event)
     if (m_layoutChosen)
         settings.setValue(UiSettings::kStacked, isStacked());
     settings.setValue(UiSettings::kTintAbove, m_tintAction->isChecked());
+    settings.setValue(UiSettings::kUdpTarget, m_teleopPanel->target());
+    settings.setValue(UiSettings::kHoldFrames, m_link.options().hold.holdFrames);
+    settings.setValue(UiSettings::kHoldMs, qlonglong(m_link.options().hold.holdMs));
+    settings.setValue(UiSettings::kStaleMs, qlonglong(m_link.options().staleMs));
+    if (m_teleopView)
+        m_teleopView->close();
     settings.setValue(UiSettings::kLastSettings,
                       QString::fromUtf8(QJsonDocument(settingsToJson(m_settings)).toJson(QJsonDocument::Compact)));
     QMainWindow::closeEvent(event);
@@ -324,6 +352,7 @@ void MainWindow::applySettings(const Settings &settings)
     m_colorBar->setRange(settings.matcher.range.minDisparity, settings.matcher.range.maxDisparity());
     m_colorBar->setThreshold(settings.decision.threshold);
     m_timeline->setSelectedMethod(settings.decision.method);
+    m_link.setMethod(settings.decision.method);
 }
 
 void MainWindow::selectMethod(DecisionMethod method)
@@ -418,7 +447,11 @@ bool MainWindow::openSource(const SourceChoice &choice)
     if (!m_pipeline.isRunning())
         m_pipeline.start();
     m_sourcePanel->setCurrentSource(description);
+    m_sourceDescription = description;
     m_suggestion->setUnavailable(tr("waiting for the first frame"));
+    m_link.reset(); // nothing held over from the old source
+    if (m_teleopView)
+        m_teleopView->clear(tr("waiting for the first frame"));
     return true;
 }
 
@@ -442,6 +475,7 @@ void MainWindow::onResult(const PipelineResult &result)
 {
     m_latest = result;
     if (!result.decisionOnly) {
+        m_link.feed(result.frame, result.measurements.latencyMs); // every fresh result, drawn or not
         const qint64 now = m_clock.elapsed();
         m_resultTimes.push_back(now);
         while (!m_resultTimes.empty() && m_resultTimes.front() < now - 2000)
@@ -469,7 +503,8 @@ void MainWindow::render()
     const FrameReport &report = frame.report;
 
     const DisparityColorizer colorizer(m_settings.matcher.range.minDisparity, m_settings.matcher.range.maxDisparity());
-    m_referenceView->setFrame(toQImage(frame.reference), report);
+    const QImage reference = toQImage(frame.reference);
+    m_referenceView->setFrame(reference, report);
     m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
     m_disparityView->setAboveMask(m_tintAction->isChecked() ? aboveThresholdMask(frame.disparity, report.parameters.threshold)
                                                             : QImage());
@@ -493,10 +528,42 @@ void MainWindow::render()
                                 .arg(result.measurements.latencyMs, 0, 'f', 0)
                                 .arg(report.frame)
                                 .arg(result.measurements.droppedFrames + result.measurements.droppedResults));
+    if (m_teleopView && m_teleopView->isVisible())
+        updateTeleopView(result, reference);
     m_shown = result;
     ++m_framesShown;
     updateCursorReadout();
     emit frameShown(result);
+}
+
+TeleopView *MainWindow::openTeleopView()
+{
+    if (!m_teleopView) {
+        m_teleopView = new TeleopView(this);
+        m_teleopView->setWindowFlag(Qt::Window);
+        m_teleopView->setTeleopState(m_link.state());
+    }
+    m_teleopView->showFullScreen();
+    m_teleopView->raise();
+    m_teleopView->activateWindow();
+    if (m_shown)
+        updateTeleopView(*m_shown, toQImage(m_shown->frame.reference));
+    return m_teleopView;
+}
+
+void MainWindow::updateTeleopView(const PipelineResult &result, const QImage &reference)
+{
+    const FrameResult &frame = result.frame;
+    m_teleopView->setFrame(reference, frame.report);
+    const auto nearest = nearestObstacleDisparity(frame.disparity, frame.report.decision.stats, CenterWindow);
+    std::optional<double> metres;
+    if (nearest && *nearest > 0.0 && m_calibration)
+        metres = m_calibration->depthOf(*nearest);
+    m_teleopView->setNearestObstacle(nearest, metres);
+    QString status = tr("%1 | latency %2 ms").arg(m_sourceDescription).arg(result.measurements.latencyMs, 0, 'f', 0);
+    if (m_link.isStreaming())
+        status += tr(" | UDP to %1").arg(qs(m_link.target()));
+    m_teleopView->setStatusLine(status);
 }
 
 void MainWindow::updateCursorReadout()

@@ -2,6 +2,7 @@
 
 #include "core/Settings.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/teleop/SuggestionLink.h"
 #include "ui/SourcePanel.h"
 
 #include <QElapsedTimer>
@@ -22,6 +23,8 @@ class DisparityHistogram;
 class ParameterPanel;
 class SuggestionTimeline;
 class SuggestionWidget;
+class TeleopPanel;
+class TeleopView;
 class WindowOverlayView;
 class WindowStatsPanel;
 
@@ -52,6 +55,12 @@ public:
     // Hands complete settings to the pipeline and the panels; a refused value leaves them as they were.
     void applySettings(const Settings &settings);
     SuggestionWidget *suggestionWidget() const { return m_suggestion; }
+    // Hysteresis, watchdog and the suggestion stream; the teleoperation panel drives it.
+    SuggestionLink &suggestionLink() { return m_link; }
+    TeleopPanel *teleopPanel() const { return m_teleopPanel; }
+    // The teleoperation view, full screen (created on first use).
+    TeleopView *openTeleopView();
+    TeleopView *teleopView() const { return m_teleopView; }
     SourcePanel *sourcePanel() const { return m_sourcePanel; }
     ParameterPanel *parameterPanel() const { return m_parameters; }
     long long framesShown() const { return m_framesShown; }
@@ -85,11 +94,14 @@ private:
     void onResult(const PipelineResult &result);
     void render();
     void updateCursorReadout();
+    void updateTeleopView(const PipelineResult &result, const QImage &reference);
 
     Pipeline &m_pipeline;
+    SuggestionLink m_link;
     Settings m_settings;
     std::optional<StereoCalibration> m_calibration;
     bool m_userCalibration = false;
+    QString m_sourceDescription;
 
     QSplitter *m_splitter = nullptr;
     WindowOverlayView *m_referenceView = nullptr;
@@ -101,6 +113,8 @@ private:
     DisparityHistogram *m_histogram = nullptr;
     ParameterPanel *m_parameters = nullptr;
     SourcePanel *m_sourcePanel = nullptr;
+    TeleopPanel *m_teleopPanel = nullptr;
+    TeleopView *m_teleopView = nullptr;
     QLabel *m_cursorLabel = nullptr;
     QLabel *m_metricsLabel = nullptr;
     QAction *m_tintAction = nullptr;

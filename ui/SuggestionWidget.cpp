@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace stereoavoid {
 
@@ -63,6 +64,30 @@ void paintDirectionSymbol(QPainter &painter, const QRectF &box, Direction direct
     painter.restore();
 }
 
+void paintStopSymbol(QPainter &painter, const QRectF &box)
+{
+    const double side = std::min(box.width(), box.height());
+    const QPointF c = box.center();
+    const double r = side * 0.48;
+    QPolygonF octagon;
+    for (int i = 0; i < 8; ++i) {
+        const double a = (22.5 + 45.0 * i) * std::numbers::pi / 180.0;
+        octagon << QPointF(c.x() + r * std::cos(a), c.y() + r * std::sin(a));
+    }
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(Qt::white, side * 0.03));
+    painter.setBrush(QColor(200, 20, 20));
+    painter.drawPolygon(octagon);
+    QFont font = painter.font();
+    font.setBold(true);
+    font.setPixelSize(std::max(1, int(side * 0.26)));
+    painter.setFont(font);
+    painter.setPen(Qt::white);
+    painter.drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QStringLiteral("STOP"));
+    painter.restore();
+}
+
 SuggestionWidget::SuggestionWidget(QWidget *parent)
     : QWidget(parent)
 {
@@ -84,6 +109,29 @@ void SuggestionWidget::setUnavailable(const QString &why)
     update();
 }
 
+void SuggestionWidget::setTeleopState(const TeleopState &state)
+{
+    m_teleop = state;
+    update();
+}
+
+Direction SuggestionWidget::shownSuggestion() const
+{
+    return m_teleop.held.value_or(suggestion());
+}
+
+QString SuggestionWidget::caption() const
+{
+    if (m_teleop.stopped)
+        return tr("STOP: %1").arg(m_teleop.reason);
+    if (!m_available)
+        return m_why;
+    const Direction shown = shownSuggestion();
+    if (shown != suggestion())
+        return tr("%1 (held; now %2)").arg(directionLabel(shown), directionLabel(suggestion()).toLower());
+    return directionLabel(shown);
+}
+
 void SuggestionWidget::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
@@ -97,16 +145,23 @@ void SuggestionWidget::paintEvent(QPaintEvent *)
     const QRectF labelBox(area.left(), methodsBox.top() - labelHeight, area.width(), labelHeight);
     const QRectF symbolBox = QRectF(area.left(), area.top(), area.width(), labelBox.top() - area.top()).adjusted(8, 8, -8, -4);
 
-    const Direction d = suggestion();
-    const QColor color = m_available ? directionColor(d) : palette().color(QPalette::Disabled, QPalette::WindowText);
-    if (m_available)
+    const Direction d = shownSuggestion();
+    QColor color = m_available ? directionColor(d) : palette().color(QPalette::Disabled, QPalette::WindowText);
+    if (m_teleop.stopped) {
+        color = QColor(200, 20, 20);
+        paintStopSymbol(painter, symbolBox);
+    } else if (m_available) {
         paintDirectionSymbol(painter, symbolBox, d, color);
+    }
 
     font.setBold(true);
-    font.setPointSizeF(font.pointSizeF() * 1.6);
+    const QString words = caption();
+    // Long captions (a hold, a stop with its reason) shrink to fit the width.
+    const double scale = words.size() > 16 ? 1.1 : 1.6;
+    font.setPointSizeF(font.pointSizeF() * scale);
     painter.setFont(font);
     painter.setPen(color);
-    painter.drawText(labelBox, Qt::AlignCenter, m_available ? directionLabel(d) : m_why);
+    painter.drawText(labelBox, Qt::AlignCenter | Qt::TextWordWrap, painter.fontMetrics().elidedText(words, Qt::ElideRight, int(labelBox.width() * 2 - 8)));
 
     // Every method's outcome, the selected one framed.
     font = this->font();

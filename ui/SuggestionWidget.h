@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Decision.h"
+#include "core/teleop/SuggestionLink.h"
 
 #include <QWidget>
 
@@ -8,6 +9,8 @@ namespace stereoavoid {
 
 // The suggestion, large and unmistakable: an arrow or the turn-around sign in its colour, the
 // words under it, and the outcome of every method side by side with the selected one framed.
+// With hysteresis the large symbol is the held suggestion (what the robot is told) and the raw
+// one is named under it while they differ; a watchdog stop replaces both with a stop sign.
 class SuggestionWidget : public QWidget
 {
     Q_OBJECT
@@ -18,8 +21,14 @@ public:
     void setDecisions(const Decisions &decisions, DecisionMethod selected);
     // No suggestion to give (no frame yet, the source failed): the symbol turns grey with why.
     void setUnavailable(const QString &why);
+    void setTeleopState(const TeleopState &state);
 
     Direction suggestion() const { return m_decisions.of(m_selected); }
+    // What the large symbol shows: the held suggestion when there is one, else the raw.
+    Direction shownSuggestion() const;
+    bool isStopped() const { return m_teleop.stopped; }
+    // The words under the symbol, as painted.
+    QString caption() const;
     bool isAvailable() const { return m_available; }
     QSize sizeHint() const override { return {260, 230}; }
     QSize minimumSizeHint() const override { return {180, 160}; }
@@ -31,10 +40,13 @@ private:
     Decisions m_decisions;
     DecisionMethod m_selected = DecisionMethod::Multi;
     bool m_available = false;
+    TeleopState m_teleop;
     QString m_why = QStringLiteral("waiting for the first frame");
 };
 
 // Draws the symbol of a direction centred in `box`.
 void paintDirectionSymbol(QPainter &painter, const QRectF &box, Direction direction, const QColor &color);
+// A red octagon with STOP in it, centred in `box`.
+void paintStopSymbol(QPainter &painter, const QRectF &box);
 
 } // namespace stereoavoid

@@ -5,3 +5,4 @@ stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES
 stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
 target_compile_definitions(tst_calibrationwizard PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_definitions(tst_mainwindow PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)

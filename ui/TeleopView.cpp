@@ -1,0 +1,207 @@
+#include "ui/TeleopView.h"
+
+#include "ui/DirectionStyle.h"
+#include "ui/SuggestionWidget.h"
+
+#include <QKeyEvent>
+#include <QPainter>
+
+#include <algorithm>
+
+namespace stereoavoid {
+
+namespace {
+
+const QColor kBackground(12, 12, 12);
+const QColor kDim(150, 150, 150);
+const QColor kAlarm(230, 60, 40);
+
+QFont sizedFont(const QFont &base, double pixels, bool bold)
+{
+    QFont f = base;
+    f.setPixelSize(std::max(8, int(pixels)));
+    f.setBold(bold);
+    return f;
+}
+
+} // namespace
+
+TeleopView::TeleopView(QWidget *parent) : QWidget(parent)
+{
+    setObjectName(QStringLiteral("teleopView"));
+    setWindowTitle(tr("StereoAvoid: teleoperation"));
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setFocusPolicy(Qt::StrongFocus);
+}
+
+void TeleopView::setFrame(const QImage &reference, const FrameReport &report)
+{
+    m_reference = reference;
+    m_report = report;
+    update();
+}
+
+void TeleopView::setNearestObstacle(std::optional<double> disparity, std::optional<double> metres)
+{
+    m_nearestDisparity = disparity;
+    m_nearestMetres = metres;
+    update();
+}
+
+void TeleopView::setTeleopState(const TeleopState &state)
+{
+    m_teleop = state;
+    update();
+}
+
+void TeleopView::setStatusLine(const QString &text)
+{
+    m_status = text;
+    update();
+}
+
+void TeleopView::clear(const QString &why)
+{
+    m_reference = {};
+    m_report.reset();
+    m_nearestDisparity.reset();
+    m_nearestMetres.reset();
+    m_why = why;
+    update();
+}
+
+QString TeleopView::suggestionText() const
+{
+    if (m_teleop.stopped)
+        return tr("STOP");
+    if (m_teleop.held)
+        return directionLabel(*m_teleop.held);
+    if (m_report)
+        return directionLabel(m_report->decision.suggestion);
+    return m_why;
+}
+
+QString TeleopView::distanceText() const
+{
+    if (!m_report)
+        return {};
+    if (!m_nearestDisparity)
+        return tr("Ahead: too little matched to tell");
+    if (*m_nearestDisparity <= 0.0)
+        return tr("Ahead: clear");
+    if (m_nearestMetres)
+        return tr("Nearest ahead: %1 m").arg(*m_nearestMetres, 0, 'f', *m_nearestMetres < 10.0 ? 2 : 1);
+    return tr("Nearest ahead: disparity %1 px (no calibration for metres)").arg(*m_nearestDisparity, 0, 'f', 0);
+}
+
+bool TeleopView::obstacleAhead() const
+{
+    return m_report && m_nearestDisparity && *m_nearestDisparity > m_report->parameters.threshold;
+}
+
+void TeleopView::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    painter.fillRect(rect(), kBackground);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setRenderHint(QPainter::SmoothPixmapTransform);
+
+    // The image takes the room the suggestion leaves: a column beside it on a wide screen, a
+    // band under it on a tall one.
+    const QRectF area = rect();
+    const bool wide = area.width() > 1.2 * area.height();
+    const QRectF side = wide ? QRectF(area.right() - 0.3 * area.width(), area.top(), 0.3 * area.width(), area.height())
+                             : QRectF(area.left(), area.bottom() - 0.34 * area.height(), area.width(), 0.34 * area.height());
+    const double distanceHeight = std::max(28.0, area.height() * 0.08);
+    QRectF imageArea = wide ? QRectF(area.left(), area.top(), side.left() - area.left(), area.height())
+                            : QRectF(area.left(), area.top(), area.width(), side.top() - area.top());
+    const QRectF distanceBox(imageArea.left(), imageArea.bottom() - distanceHeight, imageArea.width(), distanceHeight);
+    imageArea.setBottom(distanceBox.top());
+    imageArea.adjust(12, 12, -12, -6);
+
+    if (!m_reference.isNull() && m_report) {
+        const QSizeF fitted = QSizeF(m_reference.size()).scaled(imageArea.size(), Qt::KeepAspectRatio);
+        const QRectF target(imageArea.center().x() - fitted.width() / 2, imageArea.center().y() - fitted.height() / 2,
+                            fitted.width(), fitted.height());
+        painter.drawImage(target, m_reference);
+        const double sx = target.width() / m_reference.width();
+        const double sy = target.height() / m_reference.height();
+        // Outside the statistics band, dimmed; the windows outlined, the centre one in the
+        // colour of what is ahead.
+        const FrameStats &stats = m_report->decision.stats;
+        const double top = target.top() + stats.rows.top * sy;
+        const double bottom = target.top() + stats.rows.bottom * sy;
+        painter.fillRect(QRectF(target.left(), target.top(), target.width(), top - target.top()), QColor(0, 0, 0, 120));
+        painter.fillRect(QRectF(target.left(), bottom, target.width(), target.bottom() - bottom), QColor(0, 0, 0, 120));
+        for (int k = 0; k < kWindowCount; ++k) {
+            const WindowStats &w = stats.windows[static_cast<std::size_t>(k)];
+            const QRectF box(target.left() + w.x * sx, top, w.width * sx, bottom - top);
+            const bool centre = k == CenterWindow;
+            const QColor colour = centre ? (obstacleAhead() ? kAlarm : QColor(90, 200, 120)) : QColor(255, 255, 255, 110);
+            painter.setPen(QPen(colour, centre ? 3.0 : 1.5));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawRect(box.adjusted(1.5, 1.5, -1.5, -1.5));
+        }
+    } else {
+        painter.setPen(kDim);
+        painter.setFont(sizedFont(font(), area.height() * 0.04, false));
+        painter.drawText(imageArea, Qt::AlignCenter, m_why);
+    }
+
+    painter.setFont(sizedFont(font(), distanceHeight * 0.6, true));
+    painter.setPen(obstacleAhead() ? kAlarm : QColor(235, 235, 235));
+    painter.drawText(distanceBox, Qt::AlignCenter, distanceText());
+
+    // The suggestion: the symbol, its words, then what a hold keeps back and the details.
+    const QRectF column = side.adjusted(16, 16, -16, -16);
+    const double captionHeight = column.height() * 0.14;
+    const double detailsHeight = column.height() * 0.22;
+    const QRectF symbolBox(column.left(), column.top(), column.width(), column.height() - captionHeight - detailsHeight);
+    const QRectF captionBox(column.left(), symbolBox.bottom(), column.width(), captionHeight);
+    const QRectF detailsBox(column.left(), captionBox.bottom(), column.width(), detailsHeight);
+    const bool known = m_teleop.stopped || m_teleop.held || m_report;
+    QColor colour = kDim;
+    if (m_teleop.stopped) {
+        paintStopSymbol(painter, symbolBox);
+        colour = kAlarm;
+    } else if (known) {
+        const Direction shown = m_teleop.held.value_or(m_report->decision.suggestion);
+        colour = directionColor(shown);
+        paintDirectionSymbol(painter, symbolBox, shown, colour);
+    }
+    painter.setPen(colour);
+    painter.setFont(sizedFont(font(), captionHeight * 0.55, true));
+    painter.drawText(captionBox, Qt::AlignCenter, known ? suggestionText() : QString());
+
+    QStringList details;
+    if (m_teleop.stopped)
+        details << m_teleop.reason;
+    else if (m_teleop.held && m_teleop.raw && *m_teleop.raw != *m_teleop.held)
+        details << tr("now %1, held until it persists").arg(directionLabel(*m_teleop.raw).toLower());
+    if (m_report)
+        details << tr("%1 method, frame %2").arg(QLatin1String(toString(m_report->parameters.method).data()))
+                       .arg(m_report->frame);
+    if (!m_status.isEmpty())
+        details << m_status;
+    painter.setPen(kDim);
+    painter.setFont(sizedFont(font(), std::min(detailsHeight / 5.0, column.width() / 22.0), false));
+    painter.drawText(detailsBox, Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, details.join(QLatin1Char('\n')));
+}
+
+void TeleopView::keyPressEvent(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Escape) {
+        close();
+        return;
+    }
+    if (event->key() == Qt::Key_F11) {
+        if (isFullScreen())
+            showNormal();
+        else
+            showFullScreen();
+        return;
+    }
+    QWidget::keyPressEvent(event);
+}
+
+} // namespace stereoavoid
