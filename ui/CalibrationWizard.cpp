@@ -441,7 +441,8 @@ void CalibrationWizard::addLiveFrame(const LiveFrame &frame, bool automatic)
     p.item = new QListWidgetItem(p.name + tr(": detecting..."), m_list);
     m_pairs.push_back(std::move(p));
     queueDetection(pairCount() - 1);
-    invalidateOutcome();
+    if (!automatic)
+        invalidateOutcome(); // a collected frame only once it is kept
     updateState();
 }
 
@@ -551,6 +552,8 @@ void CalibrationWizard::detected(quint64 id, quint64 generation, cv::Mat left, c
         updateState();
         return;
     }
+    if (p.automatic)
+        invalidateOutcome();
     p.item->setIcon(QIcon(QPixmap::fromImage(thumbnailImage)));
     p.item->setText(pairText(p));
     p.item->setToolTip(QString::fromStdString(p.outcome->left + "\n" + p.outcome->right));
@@ -591,6 +594,7 @@ void CalibrationWizard::calibrate()
 {
     if (isBusy() || m_pairs.empty())
         return;
+    setAutoCollect(false); // the operator has what they wanted; new views would void the result
     std::vector<PairOutcome> detections;
     std::vector<cv::Mat> sample; // for advice on the board size
     cv::Mat previewLeft, previewRight;
@@ -788,10 +792,8 @@ void CalibrationWizard::updateState()
     if (isAutoCollecting())
         text += tr("\nCollecting: move the board across the whole image, near and far, tilted.");
     if (m_autoSkipped > 0)
-        text += (m_autoSkipped == 1 ? tr("\n1 collected frame dropped; the last: %2")
-                                    : tr("\n%1 collected frames dropped; the last: %2"))
-                    .arg(m_autoSkipped)
-                    .arg(m_lastSkipReason);
+        text += m_autoSkipped == 1 ? tr("\n1 collected frame dropped: %1").arg(m_lastSkipReason)
+                                   : tr("\n%1 collected frames dropped; the last: %2").arg(m_autoSkipped).arg(m_lastSkipReason);
     m_status->setText(text);
 }
 

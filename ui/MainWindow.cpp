@@ -543,6 +543,10 @@ TeleopView *MainWindow::openTeleopView()
         m_teleopView->setWindowFlag(Qt::Window);
         m_teleopView->setTeleopState(m_link.state());
     }
+    // The screen the operator window is on; the geometry also serves where no window manager
+    // makes the window full screen.
+    if (QScreen *screen = this->screen())
+        m_teleopView->setGeometry(screen->geometry());
     m_teleopView->showFullScreen();
     m_teleopView->raise();
     m_teleopView->activateWindow();

@@ -3,6 +3,7 @@
 #include "ui/DirectionStyle.h"
 #include "ui/SuggestionWidget.h"
 
+#include <QFontMetricsF>
 #include <QKeyEvent>
 #include <QPainter>
 
@@ -86,12 +87,12 @@ QString TeleopView::distanceText() const
     if (!m_report)
         return {};
     if (!m_nearestDisparity)
-        return tr("Ahead: too little matched to tell");
+        return tr("Centre window: too little matched to tell");
     if (*m_nearestDisparity <= 0.0)
-        return tr("Ahead: clear");
+        return tr("Centre window: clear (disparity 0)");
     if (m_nearestMetres)
-        return tr("Nearest ahead: %1 m").arg(*m_nearestMetres, 0, 'f', *m_nearestMetres < 10.0 ? 2 : 1);
-    return tr("Nearest ahead: disparity %1 px (no calibration for metres)").arg(*m_nearestDisparity, 0, 'f', 0);
+        return tr("Nearest in the centre window: %1 m").arg(*m_nearestMetres, 0, 'f', *m_nearestMetres < 10.0 ? 2 : 1);
+    return tr("Nearest in the centre window: disparity %1 px (no calibration for metres)").arg(*m_nearestDisparity, 0, 'f', 0);
 }
 
 bool TeleopView::obstacleAhead() const
@@ -148,9 +149,13 @@ void TeleopView::paintEvent(QPaintEvent *)
         painter.drawText(imageArea, Qt::AlignCenter, m_why);
     }
 
-    painter.setFont(sizedFont(font(), distanceHeight * 0.6, true));
+    const QString distance = distanceText();
+    QFont distanceFont = sizedFont(font(), distanceHeight * 0.6, true);
+    while (distanceFont.pixelSize() > 10 && QFontMetricsF(distanceFont).horizontalAdvance(distance) > distanceBox.width() - 16)
+        distanceFont.setPixelSize(distanceFont.pixelSize() * 9 / 10);
+    painter.setFont(distanceFont);
     painter.setPen(obstacleAhead() ? kAlarm : QColor(235, 235, 235));
-    painter.drawText(distanceBox, Qt::AlignCenter, distanceText());
+    painter.drawText(distanceBox, Qt::AlignCenter, distance);
 
     // The suggestion: the symbol, its words, then what a hold keeps back and the details.
     const QRectF column = side.adjusted(16, 16, -16, -16);

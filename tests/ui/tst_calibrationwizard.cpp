@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -248,6 +249,67 @@ private slots:
         const std::size_t askedWhenStopped = asked;
         QTest::qWait(50);
         QCOMPARE(asked, askedWhenStopped);
+    }
+
+    void autoCollectStopsForTheCalibrationAndKeepsItsResult()
+    {
+        CalibrationWizard wizard;
+        wizard.setBoard(kBumblebeeBoard);
+        QVERIFY(wizard.loadFolder(kBumblebee));
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        // The camera shows a view the folder already has, or one without a board; `advance`
+        // says whether its frames are new.
+        long long sequence = 100;
+        bool board = true;
+        bool advance = true;
+        wizard.setAutoCollectInterval(std::chrono::milliseconds(5));
+        wizard.setLiveSource([&] {
+            const long long s = advance ? sequence++ : sequence;
+            if (board)
+                return std::optional(CalibrationWizard::LiveFrame{readImage("left05"), readImage("right05"), s});
+            return std::optional(CalibrationWizard::LiveFrame{cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/wall01_left.jpg"),
+                                                              cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/wall01_right.jpg"), s});
+        });
+        QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+        wizard.calibrate();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeoutMs);
+        QVERIFY(wizard.outcome().has_value());
+
+        // Collected frames that are dropped leave the calibration standing.
+        wizard.setAutoCollect(true);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.autoSkipped() >= 2, kTimeoutMs);
+        board = false;
+        const int skipped = wizard.autoSkipped();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.autoSkipped() >= skipped + 2, kTimeoutMs);
+        wizard.setAutoCollect(false);
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        QVERIFY(wizard.outcome().has_value());
+        QCOMPARE(wizard.pairCount(), 11);
+        const QString calibrated = child<QLabel>(wizard, "status")->text();
+        QVERIFY2(calibrated.startsWith(QLatin1String("Calibrated")), qPrintable(calibrated));
+
+        // Calibrating again stops the collection (collecting slowly enough to find it idle).
+        wizard.setAutoCollectInterval(std::chrono::milliseconds(400));
+        wizard.setAutoCollect(true);
+        QVERIFY(wizard.isAutoCollecting());
+        QTRY_VERIFY_WITH_TIMEOUT(!wizard.isBusy(), kTimeoutMs);
+        wizard.calibrate();
+        QVERIFY(!wizard.isAutoCollecting());
+        QVERIFY(!child<QCheckBox>(wizard, "autoCollect")->isChecked());
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, kTimeoutMs);
+
+        // One dropped frame is told in the singular, with its reason.
+        wizard.clearPairs();
+        advance = false;
+        ++sequence;
+        wizard.setAutoCollect(true);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.autoSkipped() == 1 && !wizard.isBusy(), kTimeoutMs);
+        QTest::qWait(50);
+        QCOMPARE(wizard.autoSkipped(), 1); // the same frame is not taken twice
+        wizard.setAutoCollect(false);
+        const QString status = child<QLabel>(wizard, "status")->text();
+        const QRegularExpression told(QStringLiteral("1 collected frame dropped: live \\d+ \\(frame \\d+\\), no 6x4 board"));
+        QVERIFY2(status.contains(told), qPrintable(status));
     }
 
     void boardSizeMatchesNothing()

@@ -134,14 +134,14 @@ private slots:
         view.setFrame(reference, reportSuggesting(Direction::Right));
         view.setNearestObstacle(72.0, 0.82);
         QCOMPARE(view.suggestionText(), QStringLiteral("RIGHT"));
-        QCOMPARE(view.distanceText(), QStringLiteral("Nearest ahead: 0.82 m"));
+        QCOMPARE(view.distanceText(), QStringLiteral("Nearest in the centre window: 0.82 m"));
         QVERIFY(view.obstacleAhead()); // 72 px > T = 60 px
 
         view.setNearestObstacle(30.0, std::nullopt);
-        QCOMPARE(view.distanceText(), QStringLiteral("Nearest ahead: disparity 30 px (no calibration for metres)"));
+        QCOMPARE(view.distanceText(), QStringLiteral("Nearest in the centre window: disparity 30 px (no calibration for metres)"));
         QVERIFY(!view.obstacleAhead());
         view.setNearestObstacle(std::nullopt, std::nullopt);
-        QCOMPARE(view.distanceText(), QStringLiteral("Ahead: too little matched to tell"));
+        QCOMPARE(view.distanceText(), QStringLiteral("Centre window: too little matched to tell"));
 
         TeleopState stop;
         stop.stopped = true;
@@ -193,7 +193,7 @@ private slots:
         const PipelineResult &result = *window.shownResult();
         const auto nearest = nearestObstacleDisparity(result.frame.disparity, result.frame.report.decision.stats, CenterWindow);
         QVERIFY(nearest && *nearest > 0.0);
-        const QString expected = QStringLiteral("Nearest ahead: %1 m").arg(window.calibration()->depthOf(*nearest), 0, 'f', 2);
+        const QString expected = QStringLiteral("Nearest in the centre window: %1 m").arg(window.calibration()->depthOf(*nearest), 0, 'f', 2);
         QTRY_COMPARE_WITH_TIMEOUT(view->distanceText(), expected, 5000);
         QVERIFY(view->suggestionText() != QLatin1String("STOP"));
 
