@@ -539,6 +539,12 @@ private slots:
         QTest::newRow("missing calibration")
             << QStringList{"--left", teddy + "im2.png", "--right", teddy + "im6.png", "--calibration", "/no/stereo.yaml"}
             << "/no/stereo.yaml";
+        // A factory calibration of a 1024x768 Bumblebee2 on the 640x480 one's raw frames.
+        QTest::newRow("Triclops calibration of another camera")
+            << QStringList{"--left", kBumblebee + "chair01_left.jpg", "--right", kBumblebee + "chair01_right.jpg",
+                           "--calibration", STEREOAVOID_SHARED_DATA "/bumblebee2_triclops/triclops.cal"}
+            << "triclops.cal (Point Grey's factory calibration: its B-spline warps rectify raw 1024x768 frames): "
+               "calibration is for 1024x768 images, the frames are 640x480";
     }
 
     void badStereoInput()
