@@ -218,6 +218,26 @@ private slots:
         QVERIFY(!view->isVisible());
         pipeline.stop();
     }
+
+    void theHoldAndWatchdogAreRememberedButNotTheStream()
+    {
+        {
+            Pipeline pipeline;
+            MainWindow window(pipeline, Settings{});
+            window.teleopPanel()->setOptions(TeleopOptions{StabilizerOptions{5, 400}, 750});
+            QVERIFY(window.teleopPanel()->startStreaming(QStringLiteral("127.0.0.1:5601")));
+            window.close();
+        }
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        const TeleopOptions restored = window.suggestionLink().options();
+        QCOMPARE(restored.hold.holdFrames, 5);
+        QCOMPARE(restored.hold.holdMs, 400);
+        QCOMPARE(restored.staleMs, 750);
+        QCOMPARE(window.teleopPanel()->target(), QStringLiteral("127.0.0.1:5601"));
+        QVERIFY(!window.suggestionLink().isStreaming()); // off at every start
+        QVERIFY(!child<QCheckBox>(*window.teleopPanel(), "udpEnabled")->isChecked());
+    }
 };
 
 QTEST_MAIN(TestTeleop)
