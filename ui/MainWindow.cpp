@@ -447,6 +447,7 @@ bool MainWindow::openSource(const SourceChoice &choice)
     if (!m_pipeline.isRunning())
         m_pipeline.start();
     m_sourcePanel->setCurrentSource(description);
+    m_sourcePanel->showChoice(choice);
     m_sourceDescription = description;
     m_suggestion->setUnavailable(tr("waiting for the first frame"));
     m_link.reset(); // nothing held over from the old source

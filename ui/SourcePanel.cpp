@@ -12,6 +12,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace stereoavoid {
 
 namespace {
@@ -168,6 +170,40 @@ SourceChoice SourcePanel::choice() const
     case Recording: c.spec = QStringLiteral("replay:") + path; break;
     }
     return c;
+}
+
+void SourcePanel::showChoice(const SourceChoice &c)
+{
+    // The inverse of choice(): a source opened elsewhere (the command line) shows as if chosen here.
+    int kind = Sample;
+    QString path;
+    const qsizetype colon = c.spec.indexOf(QLatin1Char(':'));
+    const QString scheme = colon < 0 ? c.spec : c.spec.left(colon);
+    const QString rest = colon < 0 ? QString() : c.spec.mid(colon + 1);
+    if (c.spec.isEmpty()) {
+        kind = Pair;
+        path = c.left;
+    } else if (scheme == QLatin1String("dc1394")) {
+        kind = Camera;
+        path = rest;
+    } else if (scheme == QLatin1String("v4l2")) {
+        kind = UsbCamera;
+        path = rest;
+    } else if (scheme == QLatin1String("dir")) {
+        kind = Folder;
+        path = rest;
+    } else if (scheme == QLatin1String("video")) {
+        kind = Video;
+        path = rest;
+    } else if (scheme == QLatin1String("replay")) {
+        kind = Recording;
+        path = rest;
+    }
+    m_kind->setCurrentIndex(m_kind->findData(kind));
+    m_path->setText(path);
+    m_right->setText(kind == Pair ? c.right : QString());
+    m_loop->setChecked(c.loop);
+    m_fps->setValue(std::max(-1.0, c.framesPerSecond));
 }
 
 void SourcePanel::setStatus(const SourceStatus &status)

@@ -46,6 +46,8 @@ public:
 
     // The choice the panel's fields describe now.
     SourceChoice choice() const;
+    // Fills the fields from a choice, so that choice() gives it back.
+    void showChoice(const SourceChoice &choice);
 
 signals:
     void openRequested(const stereoavoid::SourceChoice &choice);

@@ -140,6 +140,11 @@ private slots:
         folder.framesPerSecond = 10.0;
         QVERIFY(window.loadCalibration(QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml")));
         QVERIFY(window.openSource(folder));
+        // The source panel shows what was opened, as if the operator had chosen it there.
+        const SourceChoice inPanel = window.sourcePanel()->choice();
+        QCOMPARE(inPanel.spec, folder.spec);
+        QVERIFY(inPanel.loop);
+        QCOMPARE(inPanel.framesPerSecond, 10.0);
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
         QTest::keyClick(&window, Qt::Key_Space); // pause, so that the newest frame stays put
         QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
