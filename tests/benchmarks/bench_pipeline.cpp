@@ -1,6 +1,7 @@
 // The threaded pipeline end to end (capture, match, statistics, decisions, delivery) beside a bare
 // cv::StereoBM::compute on the same frames in the same run; latency; resident memory over 2,000
 // frames. Prints figures and ratios; asserts nothing.
+#include "BareStereoBM.h"
 #include "core/ImagePairReader.h"
 #include "core/pipeline/Pipeline.h"
 
@@ -86,13 +87,7 @@ void run(const std::vector<ImagePair> &frames, long long count, bool memoryRepor
 
     // Bare OpenCV: the same matcher settings, the same frames, one after another.
     const MatcherParameters p;
-    auto bm = cv::StereoBM::create(p.range.numDisparities, p.blockSize);
-    bm->setPreFilterCap(p.preFilterCap);
-    bm->setTextureThreshold(p.textureThreshold);
-    bm->setUniquenessRatio(p.uniquenessRatio);
-    bm->setSpeckleWindowSize(p.speckleWindowSize);
-    bm->setSpeckleRange(p.speckleRange);
-    bm->setDisp12MaxDiff(p.disp12MaxDiff);
+    auto bm = makeBareStereoBM(p);
     cv::Mat out;
     const long long bareCount = std::min<long long>(count, 200);
     auto start = Clock::now();

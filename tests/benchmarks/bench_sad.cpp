@@ -2,6 +2,7 @@
 // Bumblebee2 scenes at 640x480 and 1024x768 with 256 disparities, bad-pixel rates against ground
 // truth with and without StereoBM's blind band, and how much of the left window each fills.
 // Prints figures and ratios; asserts nothing.
+#include "BareStereoBM.h"
 #include "core/CalibrationReader.h"
 #include "core/DisparityReader.h"
 #include "core/DisparityScore.h"
@@ -41,23 +42,6 @@ MatcherParameters withKind(MatcherKind kind, int numDisparities, int blockSize)
     p.range.numDisparities = numDisparities;
     p.blockSize = blockSize;
     return p;
-}
-
-// A bare cv::StereoBM set exactly as StereoMatcher sets it.
-cv::Ptr<cv::StereoBM> openCvBm(const MatcherParameters &p)
-{
-    auto bm = cv::StereoBM::create(p.range.numDisparities, p.blockSize);
-    bm->setMinDisparity(p.range.minDisparity);
-    bm->setPreFilterType(p.preFilterType == PreFilter::XSobel ? cv::StereoBM::PREFILTER_XSOBEL
-                                                              : cv::StereoBM::PREFILTER_NORMALIZED_RESPONSE);
-    bm->setPreFilterSize(p.preFilterSize);
-    bm->setPreFilterCap(p.preFilterCap);
-    bm->setTextureThreshold(p.textureThreshold);
-    bm->setUniquenessRatio(p.uniquenessRatio);
-    bm->setSpeckleWindowSize(p.speckleWindowSize);
-    bm->setSpeckleRange(p.speckleRange);
-    bm->setDisp12MaxDiff(p.disp12MaxDiff);
-    return bm;
 }
 
 // The five scenes rectified with their own calibration, in grey.
@@ -102,7 +86,7 @@ void speed(const std::vector<ImagePair> &scenes)
             cv::resize(f.right, s.right, size, 0, 0, cv::INTER_LINEAR);
             frames.push_back(std::move(s));
         }
-        auto bm = openCvBm(p);
+        auto bm = makeBareStereoBM(p);
         SadBlockMatcher sad(p);
         cv::Mat out;
         for (const ImagePair &f : frames) { // warm-up: buffers allocated, caches and threads up

@@ -1,6 +1,7 @@
 // The stereo module on real data: speed of rectify + match beside a bare cv::StereoBM::compute on
 // the same frames, bad-pixel rates against ground truth, and the Bumblebee2 scenes from raw
 // images to decisions. Prints figures and ratios; asserts nothing.
+#include "BareStereoBM.h"
 #include "core/CalibrationReader.h"
 #include "core/Decision.h"
 #include "core/DisparityReader.h"
@@ -73,14 +74,7 @@ void speed(const std::string &root)
         // Bare OpenCV with the same parameters, on the module's own rectified grey frames; the two
         // run alternately on each frame so that load on the machine falls on both alike.
         const MatcherParameters &p = processor.matcherParameters();
-        auto bm = cv::StereoBM::create(p.range.numDisparities, p.blockSize);
-        bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
-        bm->setPreFilterCap(p.preFilterCap);
-        bm->setTextureThreshold(p.textureThreshold);
-        bm->setUniquenessRatio(p.uniquenessRatio);
-        bm->setSpeckleWindowSize(p.speckleWindowSize);
-        bm->setSpeckleRange(p.speckleRange);
-        bm->setDisp12MaxDiff(p.disp12MaxDiff);
+        auto bm = makeBareStereoBM(p);
         std::vector<double> rectify, match, module, bare;
         cv::Mat out;
         for (int i = 0; i < 80; ++i) {
