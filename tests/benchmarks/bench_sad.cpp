@@ -3,6 +3,7 @@
 // truth with and without StereoBM's blind band, and how much of the left window each fills.
 // Prints figures and ratios; asserts nothing.
 #include "BareStereoBM.h"
+#include "GroundTruthScenes.h"
 #include "core/CalibrationReader.h"
 #include "core/DisparityReader.h"
 #include "core/DisparityScore.h"
@@ -116,32 +117,14 @@ void speed(const std::vector<ImagePair> &scenes)
 
 void accuracy(const std::string &root, const std::string &shared)
 {
-    struct Scene {
-        const char *name;
-        std::string left, right, truth;
-        double divisor;
-        int numDisparities;
-    };
-    const std::string t = root + "/tests/data/", s = root + "/resources/samples/";
-    std::vector<Scene> scenes{
-        {"tsukuba", t + "middlebury-tsukuba/im3.png", t + "middlebury-tsukuba/im4.png",
-         t + "middlebury-tsukuba/truedisp.row3.col3.pgm", 16, 16},
-        {"venus", t + "middlebury-venus/im2.png", t + "middlebury-venus/im6.png", t + "middlebury-venus/disp2.pgm", 8, 32},
-        {"teddy", s + "middlebury-teddy/im2.png", s + "middlebury-teddy/im6.png", s + "middlebury-teddy/disp2.png", 4, 64},
-    };
-    const std::string kitti = shared + "/kitti/stereo2012_training_000070/";
-    if (std::filesystem::exists(kitti))
-        scenes.push_back({"kitti-70", kitti + "image_0/000070_10.png", kitti + "image_1/000070_10.png",
-                          kitti + "disp_noc/000070_10.png", 256, 192});
-    else
-        std::printf("(KITTI not found at %s: skipped)\n", kitti.c_str());
+    const std::vector<GroundTruthScene> scenes = groundTruthScenes(root, shared);
 
     std::printf("\naccuracy: bad-pixel rate (|d - gt| > 1 px or no estimate; 10 px border out), block 15 and 9, "
                 "otherwise the defaults;\n'whole' scores every column, 'past band' only columns >= min + num "
                 "(where StereoBM searches)\n");
     std::printf("%-9s %5s %4s %9s %9s %9s %9s %9s %9s\n", "scene", "block", "num", "BM whole", "sad whole", "BM past",
                 "sad past", "BM miss", "sad miss");
-    for (const Scene &scene : scenes) {
+    for (const GroundTruthScene &scene : scenes) {
         const auto pair = readImagePair(scene.left, scene.right);
         const auto truth = readDisparityMap(scene.truth, DisparityEncoding{scene.divisor, 0.0});
         if (!pair || !truth) {

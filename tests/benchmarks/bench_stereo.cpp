@@ -2,6 +2,7 @@
 // the same frames, bad-pixel rates against ground truth, and the Bumblebee2 scenes from raw
 // images to decisions. Prints figures and ratios; asserts nothing.
 #include "BareStereoBM.h"
+#include "GroundTruthScenes.h"
 #include "core/CalibrationReader.h"
 #include "core/Decision.h"
 #include "core/DisparityReader.h"
@@ -105,29 +106,11 @@ MatcherParameters openCvSample(MatcherKind kind, int numDisparities)
 
 void accuracy(const std::string &root, const std::string &shared)
 {
-    struct Scene {
-        const char *name;
-        std::string left, right, truth;
-        double divisor;
-        int numDisparities;
-    };
-    const std::string t = root + "/tests/data/", s = root + "/resources/samples/";
-    std::vector<Scene> scenes{
-        {"tsukuba", t + "middlebury-tsukuba/im3.png", t + "middlebury-tsukuba/im4.png",
-         t + "middlebury-tsukuba/truedisp.row3.col3.pgm", 16, 16},
-        {"venus", t + "middlebury-venus/im2.png", t + "middlebury-venus/im6.png", t + "middlebury-venus/disp2.pgm", 8, 32},
-        {"teddy", s + "middlebury-teddy/im2.png", s + "middlebury-teddy/im6.png", s + "middlebury-teddy/disp2.png", 4, 64},
-    };
-    const std::string kitti = shared + "/kitti/stereo2012_training_000070/";
-    if (std::filesystem::exists(kitti))
-        scenes.push_back({"kitti-70", kitti + "image_0/000070_10.png", kitti + "image_1/000070_10.png",
-                          kitti + "disp_noc/000070_10.png", 256, 192});
-    else
-        std::printf("(KITTI not found at %s: skipped)\n", kitti.c_str());
+    const std::vector<GroundTruthScene> scenes = groundTruthScenes(root, shared);
 
     std::printf("\naccuracy: bad-pixel rate (|d - gt| > 1 px or no estimate; 10 px border out)\n");
     std::printf("%-9s %-5s %10s %14s %10s %9s\n", "scene", "match", "defaults", "OpenCV sample", "missing", "rms px");
-    for (const Scene &scene : scenes) {
+    for (const GroundTruthScene &scene : scenes) {
         const auto pair = readImagePair(scene.left, scene.right);
         const auto truth = readDisparityMap(scene.truth, DisparityEncoding{scene.divisor, 0.0});
         if (!pair || !truth)
