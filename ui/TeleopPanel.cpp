@@ -156,7 +156,10 @@ void TeleopPanel::updateStatus()
     if (m_link.state().stopped)
         text += tr("\nSTOP: %1").arg(m_link.state().reason);
     m_status->setText(text);
-    m_status->setStyleSheet(m_error.isEmpty() ? QString() : QStringLiteral("color: #c82828;"));
+    // Called at every frame: the style sheet only when it changes, as setting one restyles.
+    const QString style = m_error.isEmpty() ? QString() : QStringLiteral("color: #c82828;");
+    if (m_status->styleSheet() != style)
+        m_status->setStyleSheet(style);
 }
 
 } // namespace stereoavoid
