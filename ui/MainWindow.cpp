@@ -1,8 +1,8 @@
 #include "ui/MainWindow.h"
 
 #include "core/CalibrationReader.h"
-#include "core/SettingsJson.h"
 #include "core/NearestObstacle.h"
+#include "core/SettingsJson.h"
 #include "core/WindowHistogram.h"
 #include "core/capture/SourceFactory.h"
 #include "ui/CalibrationWizard.h"
