@@ -3,6 +3,7 @@
 // truth with and without StereoBM's blind band, and how much of the left window each fills.
 // Prints figures and ratios; asserts nothing.
 #include "BareStereoBM.h"
+#include "BenchmarkTiming.h"
 #include "GroundTruthScenes.h"
 #include "core/CalibrationReader.h"
 #include "core/DisparityReader.h"
@@ -23,16 +24,6 @@
 using namespace stereoavoid;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
-
-double median(std::vector<double> v)
-{
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
 
 const char *const kScenes[] = {"chair01", "garden01", "lantern01", "stones01", "wall01"};
 

@@ -2,6 +2,7 @@
 // the same frames, bad-pixel rates against ground truth, and the Bumblebee2 scenes from raw
 // images to decisions. Prints figures and ratios; asserts nothing.
 #include "BareStereoBM.h"
+#include "BenchmarkTiming.h"
 #include "GroundTruthScenes.h"
 #include "core/CalibrationReader.h"
 #include "core/Decision.h"
@@ -21,16 +22,6 @@
 using namespace stereoavoid;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
-
-double median(std::vector<double> v)
-{
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
 
 // The same camera at another resolution: intrinsics scale with the image.
 StereoCalibration scaled(const StereoCalibration &c, ImageSize size)
