@@ -1,8 +1,8 @@
 #include "app/CalibrateRun.h"
 
 #include "app/ExitCode.h"
-#include "core/CalibrationReader.h"
-#include "core/StereoCalibrator.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/io/CalibrationFolder.h"
 
 #include <QDir>
 #include <QRegularExpression>

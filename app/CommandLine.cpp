@@ -1,8 +1,8 @@
 #include "app/CommandLine.h"
 
-#include "core/ParameterTable.h"
-#include "core/ProfileFile.h"
-#include "core/TriclopsCalibration.h"
+#include "core/settings/ParameterTable.h"
+#include "core/settings/ProfileFile.h"
+#include "core/settings/TriclopsProfile.h"
 
 #include <QCommandLineOption>
 

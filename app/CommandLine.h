@@ -1,8 +1,8 @@
 #pragma once
 
 #include "app/CalibrateRun.h"
-#include "core/ParameterSweep.h"
-#include "core/Settings.h"
+#include "core/settings/ParameterSweep.h"
+#include "core/settings/Settings.h"
 
 #include <QCommandLineParser>
 #include <QString>

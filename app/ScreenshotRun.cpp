@@ -2,7 +2,7 @@
 
 #include "app/ExitCode.h"
 #include "app/GuiStart.h"
-#include "core/ReportWriter.h"
+#include "core/io/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 

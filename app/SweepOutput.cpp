@@ -1,6 +1,6 @@
 #include "app/SweepOutput.h"
 
-#include "core/ReportWriter.h"
+#include "core/io/ReportWriter.h"
 
 #include <QDir>
 #include <QFileInfo>

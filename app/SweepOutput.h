@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/FrameAnalyzer.h"
-#include "core/ParameterSweep.h"
+#include "core/pipeline/FrameAnalyzer.h"
+#include "core/settings/ParameterSweep.h"
 
 #include <QFile>
 #include <QString>

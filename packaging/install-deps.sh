@@ -5,11 +5,11 @@ set -eu
 
 BUILD_DEPS="
   build-essential cmake ninja-build pkg-config dpkg-dev file
-  qt6-base-dev qt6-base-dev-tools qt6-charts-dev libgl-dev
+  qt6-base-dev qt6-base-dev-tools libgl-dev
   libopencv-dev libdc1394-dev libeigen3-dev
 "
 RUN_DEPS="
-  qt6-qpa-plugins libqt6charts6 libqt6widgets6 libqt6gui6 libqt6core6
+  qt6-qpa-plugins libqt6widgets6 libqt6gui6 libqt6core6
   xvfb xauth fonts-dejavu-core
 "
 

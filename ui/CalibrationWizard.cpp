@@ -1,9 +1,9 @@
 #include "ui/CalibrationWizard.h"
 
-#include "core/CalibrationReader.h"
-#include "core/ImagePairReader.h"
-#include "core/Rectifier.h"
-#include "core/capture/StereoPairListing.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/Rectifier.h"
+#include "core/io/StereoPairListing.h"
 #include "ui/ImageConversion.h"
 
 #include <opencv2/calib3d.hpp>

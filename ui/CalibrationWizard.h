@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/StereoCalibration.h"
-#include "core/StereoCalibrator.h"
+#include "core/calibration/StereoCalibration.h"
+#include "core/calibration/StereoCalibrator.h"
 
 #include <opencv2/core.hpp>
 

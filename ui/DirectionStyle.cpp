@@ -1,6 +1,6 @@
 #include "ui/DirectionStyle.h"
 
-#include "core/WindowStats.h"
+#include "core/decision/WindowStats.h"
 
 namespace stereoavoid {
 

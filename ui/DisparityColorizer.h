@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/DisparityMap.h"
+#include "core/disparity/DisparityMap.h"
 
 #include <QColor>
 #include <QImage>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/WindowHistogram.h"
+#include "core/decision/WindowHistogram.h"
 
 #include <QColor>
 #include <QWidget>

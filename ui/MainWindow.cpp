@@ -1,9 +1,9 @@
 #include "ui/MainWindow.h"
 
-#include "core/CalibrationReader.h"
-#include "core/NearestObstacle.h"
-#include "core/SettingsJson.h"
-#include "core/WindowHistogram.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/decision/NearestObstacle.h"
+#include "core/settings/SettingsJson.h"
+#include "core/decision/WindowHistogram.h"
 #include "core/capture/SourceFactory.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/ColorBar.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/Settings.h"
+#include "core/settings/Settings.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/teleop/SuggestionLink.h"
 #include "ui/SourcePanel.h"

@@ -1,6 +1,6 @@
 #include "ui/ParameterPanel.h"
 
-#include "core/ProfileFile.h"
+#include "core/settings/ProfileFile.h"
 
 #include <QComboBox>
 #include <QCoreApplication>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "core/ParameterTable.h"
-#include "core/Settings.h"
-#include "core/StereoCalibration.h"
+#include "core/settings/ParameterTable.h"
+#include "core/settings/Settings.h"
+#include "core/calibration/StereoCalibration.h"
 
 #include <QString>
 #include <QWidget>

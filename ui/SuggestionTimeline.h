@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/Decision.h"
+#include "core/decision/Decision.h"
 
 #include <QWidget>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/ParameterSweep.h"
+#include "core/settings/ParameterSweep.h"
 
 #include <QImage>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/FrameReport.h"
+#include "core/io/FrameReport.h"
 
 #include <QImage>
 #include <QPainter>

@@ -1,6 +1,6 @@
 #include "core/capture/ImageSequenceSource.h"
 
-#include "core/ImagePairReader.h"
+#include "core/io/ImagePairReader.h"
 
 #include <memory>
 

@@ -2,7 +2,7 @@
 
 #include "core/capture/FrameSource.h"
 #include "core/capture/PacedClock.h"
-#include "core/capture/StereoPairListing.h"
+#include "core/io/StereoPairListing.h"
 
 #include <vector>
 

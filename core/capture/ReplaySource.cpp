@@ -1,7 +1,7 @@
 #include "core/capture/ReplaySource.h"
 
-#include "core/ImagePairReader.h"
-#include "core/SettingsJson.h"
+#include "core/io/ImagePairReader.h"
+#include "core/settings/SettingsJson.h"
 
 #include <QDir>
 #include <QFile>

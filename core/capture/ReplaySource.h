@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/Settings.h"
+#include "core/settings/Settings.h"
 #include "core/capture/FrameSource.h"
 #include "core/capture/PacedClock.h"
 

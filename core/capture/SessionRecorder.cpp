@@ -1,8 +1,8 @@
 #include "core/capture/SessionRecorder.h"
 
-#include "core/CalibrationReader.h"
-#include "core/SettingsJson.h"
-#include "core/Version.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/settings/SettingsJson.h"
+#include "core/base/Version.h"
 
 #include <QDateTime>
 #include <QDir>

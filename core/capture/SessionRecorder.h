@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/Settings.h"
-#include "core/StereoCalibration.h"
+#include "core/settings/Settings.h"
+#include "core/calibration/StereoCalibration.h"
 #include "core/capture/FrameSource.h"
 
 #include <QFile>

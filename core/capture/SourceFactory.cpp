@@ -1,7 +1,7 @@
 #include "core/capture/SourceFactory.h"
 
-#include "core/BundledSample.h"
-#include "core/capture/Bumblebee2Camera.h"
+#include "core/io/BundledSample.h"
+#include "core/capture/dc1394/Bumblebee2Camera.h"
 #include "core/capture/ImageSequenceSource.h"
 #include "core/capture/ReplaySource.h"
 #include "core/capture/SideBySideVideoSource.h"

@@ -1,10 +1,12 @@
 #include "core/pipeline/Pipeline.h"
 
-#include "core/Logging.h"
-
+#include <QLoggingCategory>
 #include <QMetaObject>
 
 #include <chrono>
+
+// Filtered with QT_LOGGING_RULES or --log-rules ("stereoavoid.*.debug=true").
+Q_LOGGING_CATEGORY(lcPipeline, "stereoavoid.pipeline", QtInfoMsg)
 
 namespace stereoavoid {
 
@@ -236,7 +238,7 @@ void Pipeline::processLoop(std::stop_token stop)
             const std::lock_guard lock(m_mutex);
             if (m_settingsChanged || m_decisionChanged) {
                 if (auto applied = analyzer.setSettings(m_settings); !applied)
-                    qCWarning(lcCore) << "settings not applied:" << applied.error().c_str();
+                    qCWarning(lcPipeline) << "settings not applied:" << applied.error().c_str();
             }
             if (m_calibrationChanged)
                 analyzer.setCalibration(m_calibration);

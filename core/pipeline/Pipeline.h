@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/FrameAnalyzer.h"
-#include "core/Settings.h"
+#include "core/pipeline/FrameAnalyzer.h"
+#include "core/settings/Settings.h"
 #include "core/capture/FrameSource.h"
 #include "core/capture/SessionRecorder.h"
 #include "core/pipeline/LatestSlot.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/FrameAnalyzer.h"
+#include "core/pipeline/FrameAnalyzer.h"
 #include "core/teleop/SuggestionStabilizer.h"
 #include "core/teleop/SuggestionStream.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/Direction.h"
+#include "core/decision/Direction.h"
 
 #include <cstdint>
 #include <optional>

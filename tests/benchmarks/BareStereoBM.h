@@ -2,7 +2,7 @@
 
 // The baseline every benchmark compares against: a bare cv::StereoBM set exactly as
 // StereoMatcher sets it from the same parameters.
-#include "core/StereoMatcher.h"
+#include "core/stereo/StereoMatcher.h"
 
 #include <opencv2/calib3d.hpp>
 

@@ -1,6 +1,6 @@
 // The decision step (window statistics and all three methods) per map, beside one plain read of
 // the same map (cv::sum over it). Prints figures and ratios; asserts nothing.
-#include "core/Decision.h"
+#include "core/decision/Decision.h"
 
 #include <opencv2/core.hpp>
 

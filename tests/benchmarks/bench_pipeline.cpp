@@ -2,7 +2,7 @@
 // cv::StereoBM::compute on the same frames in the same run; latency; resident memory over 2,000
 // frames. Prints figures and ratios; asserts nothing.
 #include "BareStereoBM.h"
-#include "core/ImagePairReader.h"
+#include "core/io/ImagePairReader.h"
 #include "core/pipeline/Pipeline.h"
 
 #include <QCoreApplication>

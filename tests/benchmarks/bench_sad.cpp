@@ -5,13 +5,13 @@
 #include "BareStereoBM.h"
 #include "BenchmarkTiming.h"
 #include "GroundTruthScenes.h"
-#include "core/CalibrationReader.h"
-#include "core/DisparityReader.h"
-#include "core/DisparityScore.h"
-#include "core/ImagePairReader.h"
-#include "core/Rectifier.h"
-#include "core/SadBlockMatcher.h"
-#include "core/StereoMatcher.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/disparity/DisparityReader.h"
+#include "core/disparity/DisparityScore.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/Rectifier.h"
+#include "core/stereo/sad/SadBlockMatcher.h"
+#include "core/stereo/StereoMatcher.h"
 
 #include <opencv2/imgproc.hpp>
 

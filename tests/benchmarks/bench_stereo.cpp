@@ -4,12 +4,12 @@
 #include "BareStereoBM.h"
 #include "BenchmarkTiming.h"
 #include "GroundTruthScenes.h"
-#include "core/CalibrationReader.h"
-#include "core/Decision.h"
-#include "core/DisparityReader.h"
-#include "core/DisparityScore.h"
-#include "core/ImagePairReader.h"
-#include "core/StereoProcessor.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/decision/Decision.h"
+#include "core/disparity/DisparityReader.h"
+#include "core/disparity/DisparityScore.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/StereoProcessor.h"
 
 #include <opencv2/imgproc.hpp>
 

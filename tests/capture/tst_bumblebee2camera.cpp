@@ -1,10 +1,10 @@
 // The Bumblebee2 driver against a simulated IEEE-1394 bus: choosing the camera, configuring
 // it, streaming, timeouts, corrupt frames, unplugging, close() from another thread and the
 // factory calibration; and the real libdc1394 bus on a machine without a camera.
-#include "core/CalibrationReader.h"
-#include "core/capture/Bumblebee2Camera.h"
-#include "core/capture/BumblebeeImage.h"
-#include "core/capture/Dc1394Bus.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/capture/dc1394/Bumblebee2Camera.h"
+#include "core/capture/dc1394/BumblebeeImage.h"
+#include "core/capture/dc1394/Dc1394Bus.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -1,6 +1,6 @@
 // Bumblebee2 frames: de-interlacing the 16-bit stereo stream and demosaicing each camera, on
 // synthetic frames whose content is known.
-#include "core/capture/BumblebeeImage.h"
+#include "core/capture/dc1394/BumblebeeImage.h"
 
 #include <QTest>
 

@@ -1,5 +1,5 @@
 // Recording raw pairs and playing them back, and what a failed write does.
-#include "core/CalibrationReader.h"
+#include "core/calibration/CalibrationReader.h"
 #include "core/capture/ReplaySource.h"
 #include "core/capture/SessionRecorder.h"
 #include "core/capture/SourceFactory.h"

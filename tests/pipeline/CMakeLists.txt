@@ -1,2 +1,2 @@
-stereoavoid_add_test(tst_pipeline SOURCES tst_pipeline.cpp LIBRARIES StereoAvoid::Core)
+stereoavoid_add_test(tst_pipeline SOURCES tst_pipeline.cpp LIBRARIES StereoAvoid::Pipeline)
 set_tests_properties(tst_pipeline PROPERTIES LABELS "pipeline")

@@ -1,9 +1,9 @@
 // Rectification of real chessboard pairs with their calibrations: after it, matching corners share
 // a row. Point Grey's B-spline warps (a Bumblebee2's factory .cal) on synthetic raw frames. Also
 // the pass-through of rectified pairs and the size checks.
-#include "core/CalibrationReader.h"
-#include "core/Rectifier.h"
-#include "core/TriclopsCalibration.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/stereo/Rectifier.h"
+#include "core/calibration/triclops/TriclopsWarp.h"
 
 #include <QFile>
 #include <QTest>

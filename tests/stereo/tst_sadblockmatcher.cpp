@@ -1,11 +1,11 @@
 // SadBlockMatcher: disparities right up to the left edge where the right camera sees the point,
 // invalid where it cannot, StereoBM's results where StereoBM searches, one output from every
 // kernel, Middlebury scores against StereoBM, the blind band, and parameter checks.
-#include "core/DisparityReader.h"
-#include "core/DisparityScore.h"
-#include "core/ImagePairReader.h"
-#include "core/SadBlockMatcher.h"
-#include "core/StereoMatcher.h"
+#include "core/disparity/DisparityReader.h"
+#include "core/disparity/DisparityScore.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/sad/SadBlockMatcher.h"
+#include "core/stereo/StereoMatcher.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>

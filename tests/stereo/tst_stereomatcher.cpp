@@ -1,8 +1,8 @@
 // Stereo matching scored against Middlebury ground truth, the blind band, and parameter checks.
-#include "core/DisparityReader.h"
-#include "core/DisparityScore.h"
-#include "core/ImagePairReader.h"
-#include "core/StereoMatcher.h"
+#include "core/disparity/DisparityReader.h"
+#include "core/disparity/DisparityScore.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/StereoMatcher.h"
 
 #include <QTest>
 

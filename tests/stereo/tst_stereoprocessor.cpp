@@ -1,8 +1,8 @@
 // The stereo module on the raw Bumblebee2 scenes: rectified, matched and decided.
-#include "core/CalibrationReader.h"
-#include "core/Decision.h"
-#include "core/ImagePairReader.h"
-#include "core/StereoProcessor.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/decision/Decision.h"
+#include "core/io/ImagePairReader.h"
+#include "core/stereo/StereoProcessor.h"
 
 #include <QTest>
 

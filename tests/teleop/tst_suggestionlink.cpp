@@ -1,7 +1,7 @@
 // The teleoperation link shared by the window and headless runs: hysteresis on fed results, the
 // watchdog's stop and recovery, datagrams on loopback, bad targets; and the nearest obstacle of a
 // window.
-#include "core/NearestObstacle.h"
+#include "core/decision/NearestObstacle.h"
 #include "core/teleop/SuggestionLink.h"
 
 #include <QJsonDocument>

@@ -3,6 +3,4 @@ stereoavoid_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBRARIES StereoA
 stereoavoid_add_test(tst_insightwidgets SOURCES tst_insightwidgets.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
-target_compile_definitions(tst_calibrationwizard PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-target_compile_definitions(tst_mainwindow PRIVATE STEREOAVOID_TESTS_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)

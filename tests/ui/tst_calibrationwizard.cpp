@@ -2,7 +2,7 @@
 // the pairs listed and judged, a calibration off the GUI thread, its figures and preview, saving
 // and reading back; live pairs, one at a time and collected automatically; the errors; closing
 // while busy.
-#include "core/CalibrationReader.h"
+#include "core/calibration/CalibrationReader.h"
 #include "ui/CalibrationWizard.h"
 
 #include <QCheckBox>

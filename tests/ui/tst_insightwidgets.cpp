@@ -1,7 +1,7 @@
 // The small painted widgets around the disparity view, checked on grab() pixels: the fraction
 // bar, the colour bar, the per-window histograms and the suggestion timeline.
-#include "core/Decision.h"
-#include "core/WindowHistogram.h"
+#include "core/decision/Decision.h"
+#include "core/decision/WindowHistogram.h"
 #include "ui/ColorBar.h"
 #include "ui/DirectionStyle.h"
 #include "ui/DisparityColorizer.h"

@@ -1,7 +1,7 @@
 // The tuning panel built from the parameter table: one editor per row, live edits within the
 // table's ranges, matcher defaults, refused combinations, T in metres and profiles.
-#include "core/CalibrationReader.h"
-#include "core/ParameterTable.h"
+#include "core/calibration/CalibrationReader.h"
+#include "core/settings/ParameterTable.h"
 #include "ui/ParameterPanel.h"
 
 #include <QComboBox>

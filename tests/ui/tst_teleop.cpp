@@ -2,7 +2,7 @@
 // hold and the watchdog reaching the link), the suggestion widget's held and stop states, the
 // teleoperation view's texts, and the whole path on the bundled sample: datagrams on loopback,
 // STOP when the operator pauses with a watchdog set, the nearest obstacle in metres.
-#include "core/NearestObstacle.h"
+#include "core/decision/NearestObstacle.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 #include "ui/SuggestionWidget.h"

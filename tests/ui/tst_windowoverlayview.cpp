@@ -1,5 +1,5 @@
 // The view paints the image and the three windows under one transform (checked on grab()).
-#include "core/Decision.h"
+#include "core/decision/Decision.h"
 #include "ui/DirectionStyle.h"
 #include "ui/DisparityColorizer.h"
 #include "ui/WindowOverlayView.h"

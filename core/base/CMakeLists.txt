@@ -1,0 +1,9 @@
+# base: small helpers that every module may use (enum names, size text, the version).
+configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/base/Version.h @ONLY)
+stereoavoid_add_module(base
+    SOURCES
+        EnumNames.h
+        SizeText.h
+        Version.h.in
+    PUBLIC Qt6::Core opencv_core)
+target_include_directories(stereoavoid_base PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,0 +1,18 @@
+# capture: frame sources (folders, videos, V4L2, replays, the bundled sample), recording, and the
+# Bumblebee2 over libdc1394 in dc1394/. The only module that links libdc1394.
+stereoavoid_add_module(capture
+    SOURCES
+        FrameSource.h FrameSource.cpp
+        PacedClock.h PacedClock.cpp
+        ImageSequenceSource.h ImageSequenceSource.cpp
+        SideBySideVideoSource.h SideBySideVideoSource.cpp
+        SessionRecorder.h SessionRecorder.cpp
+        ReplaySource.h ReplaySource.cpp
+        SourceFactory.h SourceFactory.cpp
+        dc1394/Dc1394Bus.h
+        dc1394/LibDc1394Bus.h dc1394/LibDc1394Bus.cpp
+        dc1394/BumblebeeImage.h dc1394/BumblebeeImage.cpp
+        dc1394/Bumblebee2Camera.h dc1394/Bumblebee2Camera.cpp
+    DEPENDS base disparity decision calibration stereo settings io
+    PUBLIC Qt6::Core opencv_core
+    PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio PkgConfig::DC1394)

@@ -1,0 +1,11 @@
+# decision: window statistics, the three methods, their parameters, histograms, the nearest
+# obstacle. Plain C++ on the disparity map.
+stereoavoid_add_module(decision
+    SOURCES
+        Direction.h Direction.cpp
+        DecisionParameters.h DecisionParameters.cpp
+        WindowStats.h WindowStats.cpp
+        Decision.h Decision.cpp
+        WindowHistogram.h WindowHistogram.cpp
+        NearestObstacle.h NearestObstacle.cpp
+    DEPENDS base disparity)

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "core/decision/DecisionParameters.h"
+#include "core/decision/Direction.h"
+#include "core/decision/WindowStats.h"
+
+#include <array>
+
+namespace stereoavoid {
+
+// The outcome of every method for one map; the selected method's outcome is the suggestion.
+struct Decisions {
+    Direction mean = Direction::Forward;
+    Direction threshold = Direction::Forward;
+    Direction multi = Direction::Forward;
+
+    Direction of(DecisionMethod method) const;
+    bool operator==(const Decisions &) const = default;
+};
+
+// The three methods of SPEC section 4 on window summaries, so that published numbers can be fed
+// in directly. Ties go to the center, then the left, then the right window.
+Direction decideMean(const std::array<WindowSummary, kWindowCount> &windows);
+Direction decideThreshold(const std::array<WindowSummary, kWindowCount> &windows, double rate);
+Direction decideMulti(const std::array<WindowSummary, kWindowCount> &windows, double rate);
+Decisions decide(const std::array<WindowSummary, kWindowCount> &windows, double rate);
+
+// Statistics, summaries and all three decisions of one map.
+struct FrameDecision {
+    FrameStats stats;
+    std::array<WindowSummary, kWindowCount> summaries{};
+    Decisions decisions;
+    Direction suggestion = Direction::Forward;
+};
+
+FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters);
+FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parameters);
+
+} // namespace stereoavoid

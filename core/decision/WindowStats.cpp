@@ -1,0 +1,145 @@
+#include "core/decision/WindowStats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stereoavoid {
+
+namespace {
+
+struct RunTotals {
+    std::int64_t valid = 0;
+    std::int64_t above = 0;
+    double sum = 0.0;
+};
+
+// The largest float not above t, so that for any float d: d > t exactly when d > result.
+float floatThreshold(double t)
+{
+    if (!(t < static_cast<double>(std::numeric_limits<float>::max())))
+        return std::numeric_limits<float>::max();
+    float f = static_cast<float>(t);
+    if (static_cast<double>(f) > t)
+        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+
+// One contiguous run of a row. NaN fails both comparisons, so it is neither valid nor above.
+// The float partial sum covers one run of one row only (a few hundred values) and is
+// then added in double, which keeps the total within about 1e-7 relative.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void accumulateRun(const float *values, int count, float threshold, RunTotals &totals)
+{
+    int valid = 0;
+    int above = 0;
+    float sum = 0.0f;
+#pragma omp simd reduction(+ : valid, above, sum)
+    for (int i = 0; i < count; ++i) {
+        const float v = values[i];
+        const bool known = (v == v);
+        valid += known ? 1 : 0;
+        above += (v > threshold) ? 1 : 0;
+        sum += known ? v : 0.0f;
+    }
+    totals.valid += valid;
+    totals.above += above;
+    totals.sum += static_cast<double>(sum);
+}
+
+} // namespace
+
+std::string_view windowName(int index)
+{
+    switch (index) {
+    case LeftWindow: return "left";
+    case CenterWindow: return "center";
+    case RightWindow: return "right";
+    default: return "unknown";
+    }
+}
+
+RowRange rowsOfBand(const Band &band, int height)
+{
+    const auto row = [height](double fraction) {
+        const double clamped = std::clamp(fraction, 0.0, 1.0);
+        return static_cast<int>(std::floor(clamped * height));
+    };
+    return RowRange{row(band.top), row(band.bottom)};
+}
+
+std::array<WindowStats, kWindowCount> windowColumns(int width)
+{
+    std::array<WindowStats, kWindowCount> windows{};
+    for (int k = 0; k < kWindowCount; ++k) {
+        // 64-bit products: k * W never overflows, and integer division is floor here.
+        const auto begin = static_cast<int>(static_cast<std::int64_t>(k) * width / kWindowCount);
+        const auto end = static_cast<int>(static_cast<std::int64_t>(k + 1) * width / kWindowCount);
+        windows[k].x = begin;
+        windows[k].width = end - begin;
+    }
+    return windows;
+}
+
+FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band)
+{
+    FrameStats stats;
+    stats.width = map.width();
+    stats.height = map.height();
+    stats.rows = rowsOfBand(band, map.height());
+    stats.threshold = threshold;
+    stats.blindColumns = std::clamp(map.blindColumns, 0, map.width());
+    stats.windows = windowColumns(map.width());
+
+    const float t = floatThreshold(threshold);
+    std::array<RunTotals, kWindowCount> totals{};
+    for (int y = stats.rows.top; y < stats.rows.bottom; ++y) {
+        const float *row = map.pixels.ptr<float>(y);
+        for (int k = 0; k < kWindowCount; ++k)
+            accumulateRun(row + stats.windows[k].x, stats.windows[k].width, t, totals[k]);
+    }
+
+    const std::int64_t rows = std::max(0, stats.rows.count());
+    for (int k = 0; k < kWindowCount; ++k) {
+        WindowStats &w = stats.windows[k];
+        w.pixels = rows * w.width;
+        w.valid = totals[k].valid;
+        w.above = totals[k].above;
+        w.sum = totals[k].sum;
+        const int blindEnd = std::clamp(map.blindColumns, w.x, w.x + w.width);
+        w.blind = rows * (blindEnd - w.x);
+    }
+    return stats;
+}
+
+WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDisparity)
+{
+    const auto n = static_cast<double>(w.pixels);
+    const auto v = static_cast<double>(w.valid);
+    const auto a = static_cast<double>(w.above);
+    WindowSummary s;
+    switch (policy) {
+    case InvalidPolicy::Zero:
+        s.mean = w.pixels > 0 ? w.sum / n : 0.0;
+        s.fraction = w.pixels > 0 ? a / n : 0.0;
+        break;
+    case InvalidPolicy::Exclude:
+        if (w.valid == 0) {
+            s.mean = std::numeric_limits<double>::infinity();
+            s.fraction = 1.0; // nothing is known there: blocked
+        } else {
+            s.mean = w.sum / v;
+            s.fraction = a / v;
+        }
+        break;
+    case InvalidPolicy::Obstacle:
+        s.mean = w.pixels > 0 ? (w.sum + (n - v) * maxDisparity) / n : 0.0;
+        s.fraction = w.pixels > 0 ? (a + (n - v)) / n : 0.0;
+        break;
+    }
+    return s;
+}
+
+} // namespace stereoavoid

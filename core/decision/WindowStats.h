@@ -1,0 +1,62 @@
+#pragma once
+
+#include "core/decision/DecisionParameters.h"
+#include "core/disparity/DisparityMap.h"
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace stereoavoid {
+
+enum WindowIndex : int { LeftWindow = 0, CenterWindow = 1, RightWindow = 2 };
+constexpr int kWindowCount = 3;
+
+std::string_view windowName(int index);
+
+// Rows [top, bottom) of the statistics band.
+struct RowRange {
+    int top = 0;
+    int bottom = 0;
+    int count() const { return bottom - top; }
+    bool operator==(const RowRange &) const = default;
+};
+
+// Fractions of the height, rounded down to whole rows (SPEC section 3).
+RowRange rowsOfBand(const Band &band, int height);
+
+// The raw counts of one window over the band (SPEC section 3), before any invalid policy.
+struct WindowStats {
+    int x = 0;     // first column
+    int width = 0; // number of columns
+    std::int64_t pixels = 0; // N
+    std::int64_t valid = 0;  // V
+    std::int64_t above = 0;  // A: valid pixels with D > T
+    std::int64_t blind = 0;  // pixels in columns where the matcher searched nothing
+    double sum = 0.0;        // S: sum of valid disparities
+};
+
+struct FrameStats {
+    int width = 0;
+    int height = 0;
+    RowRange rows;
+    double threshold = 0.0;
+    int blindColumns = 0; // leftmost columns where nothing was searched
+    std::array<WindowStats, kWindowCount> windows{};
+};
+
+// Columns [floor(k W / 3), floor((k + 1) W / 3)) of window k.
+std::array<WindowStats, kWindowCount> windowColumns(int width);
+
+// One pass over the band of the map.
+FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band);
+
+// What the decision methods read of a window once the invalid policy is applied.
+struct WindowSummary {
+    double mean = 0.0;     // +infinity when nothing is known (policy exclude, V = 0)
+    double fraction = 0.0; // A / denominator of the policy
+};
+
+WindowSummary summarize(const WindowStats &stats, InvalidPolicy policy, double maxDisparity);
+
+} // namespace stereoavoid

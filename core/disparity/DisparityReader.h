@@ -1,0 +1,23 @@
+#pragma once
+
+#include "core/disparity/DisparityEncoding.h"
+#include "core/disparity/DisparityMap.h"
+
+#include <cstdint>
+#include <expected>
+#include <span>
+#include <string>
+
+namespace stereoavoid {
+
+// Reads an 8- or 16-bit PNG/PGM or a float PFM map (PFM rows are stored bottom to top; OpenCV's
+// reader turns them over). Errors name the file and what is wrong with it.
+std::expected<DisparityMap, std::string> readDisparityMap(const std::string &path,
+                                                          const DisparityEncoding &encoding);
+
+// The same from the bytes of such a file; `name` is used in messages.
+std::expected<DisparityMap, std::string> decodeDisparityMap(std::span<const std::uint8_t> bytes,
+                                                            const std::string &name,
+                                                            const DisparityEncoding &encoding);
+
+} // namespace stereoavoid

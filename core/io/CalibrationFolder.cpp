@@ -1,0 +1,57 @@
+#include "core/io/CalibrationFolder.h"
+
+#include "core/base/SizeText.h"
+#include "core/io/ImagePairReader.h"
+
+namespace stereoavoid {
+
+std::expected<CalibrationOutcome, std::string> calibrateStereo(const std::vector<StereoPairFiles> &files,
+                                                               const ChessboardSpec &board)
+{
+    if (files.empty())
+        return std::unexpected("no stereo pairs to calibrate from");
+    std::vector<PairOutcome> pairs;
+    std::vector<cv::Mat> sample; // a few images, for advice on the board size
+    for (const StereoPairFiles &f : files) {
+        PairOutcome p;
+        const auto left = readImage(f.left);
+        const auto right = left ? readImage(f.right) : std::expected<cv::Mat, std::string>();
+        if (!left || !right) {
+            p.name = f.name;
+            p.rejectedBecause = !left ? left.error() : right.error();
+        } else {
+            p = detectChessboardPair(*left, *right, board.innerCorners, f.name);
+            if (sample.size() < 4)
+                sample.push_back(*left);
+        }
+        p.left = f.left;
+        p.right = f.right;
+        pairs.push_back(std::move(p));
+    }
+
+    if (boardsFound(pairs) == 0 && !sample.empty()) {
+        std::string message = "no chessboard of " + sizeText(board.innerCorners) + " inner corners was found in any of the "
+            + std::to_string(files.size()) + " pairs";
+        const std::string advice = boardSizeAdvice(sample, board.innerCorners);
+        if (!advice.empty())
+            message += "; " + advice;
+        return std::unexpected(message);
+    }
+    return calibrateDetectedPairs(std::move(pairs), board);
+}
+
+std::expected<CalibrationOutcome, std::string> calibrateFolder(const std::string &folder, const ChessboardSpec &board)
+{
+    const auto files = listStereoPairs(folder);
+    if (!files)
+        return std::unexpected(files.error());
+    if (files->empty())
+        return std::unexpected(folder + ": no stereo pairs found (NAME_left/NAME_right, leftNN/rightNN, left/ + right/)");
+    auto outcome = calibrateStereo(*files, board);
+    if (!outcome)
+        return std::unexpected(folder + ": " + outcome.error());
+    outcome->calibration.source = folder;
+    return outcome;
+}
+
+} // namespace stereoavoid

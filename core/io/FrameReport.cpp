@@ -1,0 +1,75 @@
+#include "core/io/FrameReport.h"
+
+#include <QJsonArray>
+#include <QString>
+
+#include <cmath>
+
+namespace stereoavoid {
+
+namespace {
+
+QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+
+QJsonValue finiteOrNull(double value) { return std::isfinite(value) ? QJsonValue(value) : QJsonValue(); }
+
+} // namespace
+
+QJsonObject toJson(const FrameReport &report)
+{
+    const FrameStats &stats = report.decision.stats;
+    QJsonArray windows;
+    for (int k = 0; k < kWindowCount; ++k) {
+        const WindowStats &w = stats.windows[k];
+        const WindowSummary &s = report.decision.summaries[k];
+        QJsonObject window{
+            {"name", text(windowName(k))},
+            {"x", w.x},
+            {"width", w.width},
+            {"pixels", static_cast<qint64>(w.pixels)},
+            {"valid", static_cast<qint64>(w.valid)},
+            {"sum", w.sum},
+            {"mean", finiteOrNull(s.mean)},
+            {"above", static_cast<qint64>(w.above)},
+            {"fraction", s.fraction},
+            {"blind", static_cast<qint64>(w.blind)},
+        };
+        if (report.calibration)
+            window.insert("mean_depth_m", finiteOrNull(report.calibration->depthOf(s.mean)));
+        windows.append(window);
+    }
+
+    const Decisions &d = report.decision.decisions;
+    QJsonObject timings;
+    for (const auto &[stage, ms] : report.timingsMs)
+        timings.insert(text(stage), ms);
+
+    const DecisionParameters &p = report.parameters;
+    QJsonObject object{
+        {"frame", static_cast<qint64>(report.frame)},
+        {"source", text(report.source)},
+        {"width", stats.width},
+        {"height", stats.height},
+        {"method", text(toString(p.method))},
+        {"threshold", p.threshold},
+        {"rate", p.rate},
+        {"invalid", text(toString(p.invalid))},
+        {"band", QJsonArray{stats.rows.top, stats.rows.bottom}},
+        {"windows", windows},
+        {"decisions", QJsonObject{{"mean", text(toString(d.mean))},
+                                  {"threshold", text(toString(d.threshold))},
+                                  {"multi", text(toString(d.multi))}}},
+        {"decision", text(toString(report.decision.suggestion))},
+        {"timing_ms", timings},
+        {"blind_columns", stats.blindColumns},
+    };
+    if (report.calibration) {
+        const StereoCalibration &c = *report.calibration;
+        object.insert("calibration", QJsonObject{{"focal_px", c.focalLength()},
+                                                 {"baseline_m", c.baseline()},
+                                                 {"threshold_m", finiteOrNull(c.depthOf(p.threshold))}});
+    }
+    return object;
+}
+
+} // namespace stereoavoid

@@ -1,0 +1,8 @@
+# pipeline: the capture and processing threads, the newest-frame mailboxes, the frame analyzer.
+stereoavoid_add_module(pipeline
+    SOURCES
+        LatestSlot.h
+        FrameAnalyzer.h FrameAnalyzer.cpp
+        Pipeline.h Pipeline.cpp
+    DEPENDS base disparity decision calibration stereo settings io capture
+    PUBLIC Qt6::Core)

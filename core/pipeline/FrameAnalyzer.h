@@ -1,0 +1,45 @@
+#pragma once
+
+#include "core/io/FrameReport.h"
+#include "core/settings/Settings.h"
+#include "core/stereo/StereoProcessor.h"
+#include "core/capture/FrameSource.h"
+
+#include <expected>
+#include <optional>
+#include <string>
+
+namespace stereoavoid {
+
+// Everything one processed frame gives its consumers.
+struct FrameResult {
+    FrameReport report;
+    cv::Mat reference;      // the rectified left image
+    cv::Mat rectifiedRight;
+    cv::Mat rawLeft;        // the pair as captured (shared, not copied): calibration needs it raw
+    cv::Mat rawRight;
+    DisparityMap disparity;
+    std::int64_t captureTimestampUs = 0;
+};
+
+// The processing stage of one frame: rectify, match, statistics, decisions.
+class FrameAnalyzer
+{
+public:
+    // Applies the matcher parameters (validated) and keeps the decision parameters.
+    std::expected<void, std::string> setSettings(const Settings &settings);
+    const Settings &settings() const { return m_settings; }
+    void setCalibration(std::optional<StereoCalibration> calibration);
+    const std::optional<StereoCalibration> &calibration() const { return m_processor.calibration(); }
+
+    std::expected<FrameResult, std::string> analyze(const CapturedPair &pair);
+    // The decision step alone, on a result's disparity map: for tuning T, r, method, band and
+    // policy without a new frame.
+    FrameResult decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const;
+
+private:
+    Settings m_settings;
+    StereoProcessor m_processor;
+};
+
+} // namespace stereoavoid

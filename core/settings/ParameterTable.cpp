@@ -1,0 +1,317 @@
+#include "core/settings/ParameterTable.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace stereoavoid {
+
+namespace {
+
+std::string number(double value)
+{
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+std::expected<double, std::string> parseNumber(std::string_view text)
+{
+    double value = 0.0;
+    const char *end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
+        return std::unexpected("'" + std::string(text) + "' is not a number");
+    return value;
+}
+
+// Builders for the common shapes of row; `field` gives access to the setting.
+template <typename Field>
+ParameterSpec numberRow(std::string_view key, std::string_view label, std::string_view group, ParameterKind kind,
+                        double minimum, double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    ParameterSpec p;
+    p.key = key;
+    p.label = label;
+    p.group = group;
+    p.kind = kind;
+    p.minimum = minimum;
+    p.maximum = maximum;
+    p.unit = unit;
+    p.help = help;
+    p.read = [field](const Settings &s) { return ParameterValue(double(field(const_cast<Settings &>(s)))); };
+    p.write = [field](Settings &s, const ParameterValue &v) {
+        auto &target = field(s);
+        target = static_cast<std::remove_reference_t<decltype(target)>>(std::get<double>(v));
+    };
+    return p;
+}
+
+template <typename Field>
+ParameterSpec integerRow(std::string_view key, std::string_view label, std::string_view group, double minimum,
+                         double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    return numberRow(key, label, group, ParameterKind::Integer, minimum, maximum, unit, help, field);
+}
+
+template <typename Field>
+ParameterSpec realRow(std::string_view key, std::string_view label, std::string_view group, double minimum,
+                      double maximum, std::string_view unit, std::string_view help, Field field)
+{
+    return numberRow(key, label, group, ParameterKind::Real, minimum, maximum, unit, help, field);
+}
+
+// A choice stored as an enum with toString / fromString functions.
+template <typename Field, typename Parse>
+ParameterSpec choiceRow(std::string_view key, std::string_view label, std::string_view group,
+                        std::vector<std::string_view> choices, std::string_view help, Field field, Parse parse)
+{
+    ParameterSpec p;
+    p.key = key;
+    p.label = label;
+    p.group = group;
+    p.kind = ParameterKind::Choice;
+    p.choices = std::move(choices);
+    p.help = help;
+    p.read = [field](const Settings &s) {
+        return ParameterValue(std::string(toString(field(const_cast<Settings &>(s)))));
+    };
+    p.write = [field, parse](Settings &s, const ParameterValue &v) { field(s) = *parse(std::get<std::string>(v)); };
+    return p;
+}
+
+std::vector<ParameterSpec> makeTable()
+{
+    std::vector<ParameterSpec> t;
+
+    // Decision (SPEC sections 3 and 4).
+    t.push_back(choiceRow(
+        "method", "Decision method", "decision", {"mean", "threshold", "multi"},
+        "mean: the window with the smallest mean disparity; threshold: forward unless the center has too "
+        "many pixels above T, then the side with the smaller mean; multi: the window with the fewest pixels "
+        "above T, or turn around if all are blocked",
+        [](Settings &s) -> auto & { return s.decision.method; }, decisionMethodFromString));
+    t.push_back(realRow("threshold", "Threshold T", "decision", 0.0, 1024.0, "px",
+                        "disparity above which a pixel counts as a near obstacle (120 px is about 0.5 m for a "
+                        "Bumblebee2 at 640x480)",
+                        [](Settings &s) -> auto & { return s.decision.threshold; }));
+    t.push_back(realRow("rate", "Rate r", "decision", 0.0, 1.0, "",
+                        "fraction of a window's pixels above T at which the window counts as blocked",
+                        [](Settings &s) -> auto & { return s.decision.rate; }));
+    t.push_back(choiceRow("invalid", "Invalid pixels", "decision", {"zero", "exclude", "obstacle"},
+                          "zero: count as disparity 0 (as the paper); exclude: leave out of means and rates; "
+                          "obstacle: count as the largest disparity of the search range",
+                          [](Settings &s) -> auto & { return s.decision.invalid; }, invalidPolicyFromString));
+    {
+        ParameterSpec p;
+        p.key = "band";
+        p.label = "Row band";
+        p.group = "decision";
+        p.kind = ParameterKind::Fractions;
+        p.minimum = 0.0;
+        p.maximum = 1.0;
+        p.help = "rows used for the statistics as TOP,BOTTOM fractions of the height, rounded down to whole rows";
+        p.read = [](const Settings &s) { return ParameterValue(s.decision.band); };
+        p.write = [](Settings &s, const ParameterValue &v) { s.decision.band = std::get<Band>(v); };
+        t.push_back(std::move(p));
+    }
+
+    // Disparity map files.
+    {
+        ParameterSpec p = realRow("disparity-scale", "Disparity scale", "input", 0.0, 65536.0, "",
+                                  "a map file's stored value divided by this is the disparity in pixels",
+                                  [](Settings &s) -> auto & { return s.disparityEncoding.scale; });
+        p.minimumExclusive = true;
+        t.push_back(std::move(p));
+    }
+    t.push_back(realRow("disparity-invalid", "Invalid stored value", "input", -1e9, 1e9, "",
+                        "the stored value that means no disparity (NaN and infinity always do)",
+                        [](Settings &s) -> auto & { return s.disparityEncoding.invalidValue; }));
+
+    // Stereo matching (OpenCV StereoBM / StereoSGBM, with their meanings).
+    {
+        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"bm", "sgbm", "sad"},
+                                    "bm: SAD block matching (the paper's method, OpenCV StereoBM); sgbm: "
+                                    "semi-global matching (OpenCV StereoSGBM); sad: our SAD block matcher with "
+                                    "bm's parameters but no blind band (column x searches every d up to x - "
+                                    "block / 2). Choosing a matcher loads its own defaults (block 15 for bm and "
+                                    "sad; block 3, pre-filter cap 63, uniqueness 10 for sgbm); the search range "
+                                    "is kept",
+                                    [](Settings &s) -> auto & { return s.matcher.kind; }, matcherKindFromString);
+        p.write = [](Settings &s, const ParameterValue &v) {
+            const SearchRange range = s.matcher.range;
+            s.matcher = MatcherParameters::defaultsFor(*matcherKindFromString(std::get<std::string>(v)));
+            s.matcher.range = range;
+        };
+        t.push_back(std::move(p));
+    }
+    t.push_back(integerRow("min-disparity", "Minimum disparity", "stereo", -1024, 1024, "px",
+                           "smallest disparity searched",
+                           [](Settings &s) -> auto & { return s.matcher.range.minDisparity; }));
+    {
+        ParameterSpec p = integerRow("num-disparities", "Number of disparities", "stereo", 16, 1024, "px",
+                                     "size of the disparity search range; OpenCV's matchers search nothing in "
+                                     "the leftmost min + num columns",
+                                     [](Settings &s) -> auto & { return s.matcher.range.numDisparities; });
+        p.multipleOf = 16;
+        t.push_back(std::move(p));
+    }
+    {
+        ParameterSpec p = integerRow("block-size", "Block size", "stereo", 1, 255, "px",
+                                     "side of the square correlation window (SAD for bm: 5 or more)",
+                                     [](Settings &s) -> auto & { return s.matcher.blockSize; });
+        p.odd = true;
+        t.push_back(std::move(p));
+    }
+    t.push_back(choiceRow("pre-filter-type", "Pre-filter", "stereo", {"normalized", "xsobel"},
+                          "bm: normalised response or horizontal Sobel pre-filter",
+                          [](Settings &s) -> auto & { return s.matcher.preFilterType; }, preFilterFromString));
+    {
+        ParameterSpec p = integerRow("pre-filter-size", "Pre-filter size", "stereo", 5, 255, "px",
+                                     "bm: window of the normalised response pre-filter",
+                                     [](Settings &s) -> auto & { return s.matcher.preFilterSize; });
+        p.odd = true;
+        t.push_back(std::move(p));
+    }
+    t.push_back(integerRow("pre-filter-cap", "Pre-filter cap", "stereo", 1, 63, "",
+                           "truncation of the pre-filtered image",
+                           [](Settings &s) -> auto & { return s.matcher.preFilterCap; }));
+    t.push_back(integerRow("texture-threshold", "Texture threshold", "stereo", 0, 100000, "",
+                           "bm: a block whose texture is below this has no disparity",
+                           [](Settings &s) -> auto & { return s.matcher.textureThreshold; }));
+    t.push_back(integerRow("uniqueness-ratio", "Uniqueness ratio", "stereo", 0, 100, "%",
+                           "margin by which the best cost must beat the second best",
+                           [](Settings &s) -> auto & { return s.matcher.uniquenessRatio; }));
+    t.push_back(integerRow("speckle-window-size", "Speckle window", "stereo", 0, 10000, "px",
+                           "largest blob of disparity treated as noise and removed (0: off)",
+                           [](Settings &s) -> auto & { return s.matcher.speckleWindowSize; }));
+    t.push_back(integerRow("speckle-range", "Speckle range", "stereo", 0, 1024, "px",
+                           "largest disparity step inside one connected blob",
+                           [](Settings &s) -> auto & { return s.matcher.speckleRange; }));
+    t.push_back(integerRow("disp12-max-diff", "Left-right check", "stereo", -1, 1024, "px",
+                           "largest left-right disparity difference kept (-1: no check)",
+                           [](Settings &s) -> auto & { return s.matcher.disp12MaxDiff; }));
+    t.push_back(integerRow("p1", "SGBM P1", "stereo", 0, 1000000, "",
+                           "sgbm: penalty for a disparity change of 1 between neighbours (0: 8 x channels x "
+                           "block size squared)",
+                           [](Settings &s) -> auto & { return s.matcher.p1; }));
+    t.push_back(integerRow("p2", "SGBM P2", "stereo", 0, 1000000, "",
+                           "sgbm: penalty for larger disparity changes, above P1 (0: 32 x channels x block "
+                           "size squared)",
+                           [](Settings &s) -> auto & { return s.matcher.p2; }));
+    t.push_back(choiceRow("sgbm-mode", "SGBM mode", "stereo", {"sgbm", "hh", "sgbm3way", "hh4"},
+                          "sgbm: 5 directions; hh: full 8-direction dynamic programming; sgbm3way: faster; "
+                          "hh4: 4 directions",
+                          [](Settings &s) -> auto & { return s.matcher.mode; }, semiGlobalModeFromString));
+    return t;
+}
+
+} // namespace
+
+std::string ParameterSpec::allowed() const
+{
+    switch (kind) {
+    case ParameterKind::Integer:
+        return "a whole number from " + number(minimum) + " to " + number(maximum)
+            + (multipleOf > 1 ? ", a multiple of " + std::to_string(multipleOf) : "") + (odd ? ", odd" : "");
+    case ParameterKind::Real:
+        if (minimumExclusive)
+            return "a number greater than " + number(minimum) + " and at most " + number(maximum);
+        return "a number from " + number(minimum) + " to " + number(maximum);
+    case ParameterKind::Choice: {
+        std::string list;
+        for (std::size_t i = 0; i < choices.size(); ++i)
+            list += (i ? (i + 1 == choices.size() ? " or " : ", ") : "") + std::string(choices[i]);
+        return list;
+    }
+    case ParameterKind::Fractions:
+        return "TOP,BOTTOM with 0 <= TOP < BOTTOM <= 1";
+    }
+    return {};
+}
+
+std::expected<ParameterValue, std::string> ParameterSpec::parse(std::string_view text) const
+{
+    const auto outOfRange = [&](std::string_view what) {
+        return std::unexpected(std::string(what) + " is out of range; allowed: " + allowed());
+    };
+    switch (kind) {
+    case ParameterKind::Integer:
+    case ParameterKind::Real: {
+        const auto value = parseNumber(text);
+        if (!value)
+            return std::unexpected(value.error() + "; allowed: " + allowed());
+        const bool belowMinimum = minimumExclusive ? *value <= minimum : *value < minimum;
+        if (belowMinimum || *value > maximum)
+            return outOfRange(text);
+        if (kind == ParameterKind::Integer) {
+            if (*value != std::floor(*value))
+                return std::unexpected("'" + std::string(text) + "' is not a whole number; allowed: " + allowed());
+            if (odd && static_cast<long long>(*value) % 2 == 0)
+                return std::unexpected(std::string(text) + " is not odd; allowed: " + allowed());
+            if (static_cast<long long>(*value) % multipleOf != 0)
+                return std::unexpected(std::string(text) + " is not a multiple of "
+                                       + std::to_string(multipleOf) + "; allowed: " + allowed());
+        }
+        return ParameterValue(*value);
+    }
+    case ParameterKind::Choice:
+        for (std::string_view choice : choices) {
+            if (choice == text)
+                return ParameterValue(std::string(text));
+        }
+        return std::unexpected("'" + std::string(text) + "' is not a valid choice; allowed: " + allowed());
+    case ParameterKind::Fractions: {
+        const auto comma = text.find(',');
+        if (comma == std::string_view::npos)
+            return std::unexpected("'" + std::string(text) + "' is not a pair; allowed: " + allowed());
+        const auto top = parseNumber(text.substr(0, comma));
+        const auto bottom = parseNumber(text.substr(comma + 1));
+        if (!top || !bottom)
+            return std::unexpected((top ? bottom.error() : top.error()) + "; allowed: " + allowed());
+        if (*top < minimum || *bottom > maximum || !(*top < *bottom))
+            return outOfRange(text);
+        return ParameterValue(Band{*top, *bottom});
+    }
+    }
+    return std::unexpected("unknown parameter kind");
+}
+
+std::string ParameterSpec::format(const ParameterValue &value) const
+{
+    if (const auto *real = std::get_if<double>(&value))
+        return number(*real);
+    if (const auto *band = std::get_if<Band>(&value))
+        return number(band->top) + "," + number(band->bottom);
+    return std::get<std::string>(value);
+}
+
+std::span<const ParameterSpec> parameterTable()
+{
+    static const std::vector<ParameterSpec> table = makeTable();
+    return table;
+}
+
+const ParameterSpec *findParameter(std::string_view key)
+{
+    for (const ParameterSpec &spec : parameterTable()) {
+        if (spec.key == key)
+            return &spec;
+    }
+    return nullptr;
+}
+
+std::expected<void, std::string> applyParameter(Settings &settings, std::string_view key, std::string_view text)
+{
+    const ParameterSpec *spec = findParameter(key);
+    if (!spec)
+        return std::unexpected("unknown parameter '" + std::string(key) + "'");
+    auto value = spec->parse(text);
+    if (!value)
+        return std::unexpected(value.error());
+    spec->write(settings, *value);
+    return {};
+}
+
+} // namespace stereoavoid

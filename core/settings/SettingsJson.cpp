@@ -1,0 +1,90 @@
+#include "core/settings/SettingsJson.h"
+
+#include "core/settings/ParameterTable.h"
+
+#include <QJsonArray>
+
+namespace stereoavoid {
+
+namespace {
+
+constexpr int kVersion = 1;
+const char *const kFormat = "stereoavoid-settings";
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+
+QJsonValue toJsonValue(const ParameterValue &value)
+{
+    if (const auto *real = std::get_if<double>(&value))
+        return *real;
+    if (const auto *band = std::get_if<Band>(&value))
+        return QJsonArray{band->top, band->bottom};
+    return QString::fromStdString(std::get<std::string>(value));
+}
+
+// JSON values become the text the table parses, so profiles and the command line share checks.
+std::expected<std::string, std::string> toText(const ParameterSpec &spec, const QJsonValue &value)
+{
+    switch (spec.kind) {
+    case ParameterKind::Integer:
+    case ParameterKind::Real:
+        if (!value.isDouble())
+            return std::unexpected(std::string("is not a number"));
+        return spec.format(ParameterValue(value.toDouble()));
+    case ParameterKind::Choice:
+        if (!value.isString())
+            return std::unexpected(std::string("is not a string"));
+        return value.toString().toStdString();
+    case ParameterKind::Fractions: {
+        const QJsonArray pair = value.toArray();
+        if (!value.isArray() || pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
+            return std::unexpected(std::string("is not a [TOP, BOTTOM] pair of numbers"));
+        return spec.format(ParameterValue(Band{pair[0].toDouble(), pair[1].toDouble()}));
+    }
+    }
+    return std::unexpected(std::string("has an unknown kind"));
+}
+
+} // namespace
+
+QJsonObject settingsToJson(const Settings &settings)
+{
+    QJsonObject parameters;
+    for (const ParameterSpec &spec : parameterTable())
+        parameters.insert(qs(spec.key), toJsonValue(spec.read(settings)));
+    return QJsonObject{{"format", QLatin1String(kFormat)}, {"version", kVersion}, {"parameters", parameters}};
+}
+
+std::expected<Settings, std::string> settingsFromJson(const QJsonObject &json, const Settings &base)
+{
+    if (json.value("format").toString() != QLatin1String(kFormat))
+        return std::unexpected(std::string("field 'format': expected \"") + kFormat + "\"");
+    if (!json.value("version").isDouble() || json.value("version").toInt() != kVersion)
+        return std::unexpected("field 'version': expected " + std::to_string(kVersion) + ", found "
+                               + QJsonValue(json.value("version")).toVariant().toString().toStdString());
+    if (!json.value("parameters").isObject())
+        return std::unexpected(std::string("field 'parameters': expected an object"));
+
+    Settings settings = base;
+    const QJsonObject parameters = json.value("parameters").toObject();
+    // In table order, so that "matcher" loads its defaults before the matcher's own parameters.
+    for (const ParameterSpec &spec : parameterTable()) {
+        const QString key = qs(spec.key);
+        if (!parameters.contains(key))
+            continue;
+        auto text = toText(spec, parameters.value(key));
+        if (!text)
+            return std::unexpected("field '" + std::string(spec.key) + "': " + text.error());
+        if (auto applied = applyParameter(settings, spec.key, *text); !applied)
+            return std::unexpected("field '" + std::string(spec.key) + "': " + applied.error());
+    }
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+        if (!findParameter(it.key().toStdString()))
+            return std::unexpected("field '" + it.key().toStdString() + "': not a StereoAvoid parameter");
+    }
+    if (auto valid = settings.matcher.validate(); !valid)
+        return std::unexpected(valid.error());
+    return settings;
+}
+
+} // namespace stereoavoid

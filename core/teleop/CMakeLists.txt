@@ -1,0 +1,9 @@
+# teleop: the suggestion sent to the robot (hysteresis, watchdog, the UDP stream). The only module
+# that links QtNetwork.
+stereoavoid_add_module(teleop
+    SOURCES
+        SuggestionStabilizer.h SuggestionStabilizer.cpp
+        SuggestionStream.h SuggestionStream.cpp
+        SuggestionLink.h SuggestionLink.cpp
+    DEPENDS base disparity decision calibration stereo settings io capture pipeline
+    PUBLIC Qt6::Core Qt6::Network)

@@ -1,0 +1,4 @@
+stereoavoid_add_test(tst_stereocalibration SOURCES tst_stereocalibration.cpp LIBRARIES StereoAvoid::Calibration)
+stereoavoid_add_test(tst_calibrationreader SOURCES tst_calibrationreader.cpp LIBRARIES StereoAvoid::Calibration)
+stereoavoid_add_test(tst_triclopscalibration SOURCES tst_triclopscalibration.cpp LIBRARIES StereoAvoid::Settings)
+stereoavoid_add_test(tst_stereocalibrator SOURCES tst_stereocalibrator.cpp LIBRARIES StereoAvoid::Io)

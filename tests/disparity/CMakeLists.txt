@@ -1,0 +1,1 @@
+stereoavoid_add_test(tst_disparityreader SOURCES tst_disparityreader.cpp LIBRARIES StereoAvoid::Disparity)

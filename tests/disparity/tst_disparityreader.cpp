@@ -1,0 +1,182 @@
+// Reading disparity map files: formats, scale, invalid values, and clear errors for bad files.
+#include "core/disparity/DisparityReader.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+using namespace stereoavoid;
+
+namespace {
+
+void writeBytes(const std::string &path, const std::string &bytes)
+{
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// A PFM file as Middlebury writes it: rows bottom to top; a negative scale means little endian.
+void writePfm(const std::string &path, const cv::Mat1f &image, bool littleEndian)
+{
+    std::string bytes = "Pf\n" + std::to_string(image.cols) + " " + std::to_string(image.rows) + "\n"
+        + (littleEndian ? "-1.0\n" : "1.0\n");
+    for (int y = image.rows - 1; y >= 0; --y) {
+        for (int x = 0; x < image.cols; ++x) {
+            char raw[4];
+            std::memcpy(raw, &image(y, x), 4);
+            if (!littleEndian)
+                std::swap(raw[0], raw[3]), std::swap(raw[1], raw[2]);
+            bytes.append(raw, 4);
+        }
+    }
+    writeBytes(path, bytes);
+}
+
+std::string readAll(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+class TestDisparityReader : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::string file(const char *name) const { return m_dir.filePath(QString::fromLatin1(name)).toStdString(); }
+
+private slots:
+    void integerFormats_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("depth");
+        QTest::newRow("8-bit PNG") << "map8.png" << CV_8U;
+        QTest::newRow("16-bit PNG") << "map16.png" << CV_16U;
+        QTest::newRow("8-bit PGM") << "map8.pgm" << CV_8U;
+        QTest::newRow("16-bit PGM") << "map16.pgm" << CV_16U;
+    }
+
+    void integerFormats()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, depth);
+        cv::Mat stored(4, 6, depth, cv::Scalar(0));
+        const double big = depth == CV_16U ? 40000.0 : 200.0;
+        stored.at<uchar>(0, 0) = 0; // invalid
+        if (depth == CV_16U) {
+            stored.at<ushort>(1, 2) = 40000;
+            stored.at<ushort>(3, 5) = 7;
+        } else {
+            stored.at<uchar>(1, 2) = 200;
+            stored.at<uchar>(3, 5) = 7;
+        }
+        const std::string path = m_dir.filePath(name).toStdString();
+        QVERIFY(cv::imwrite(path, stored));
+
+        const auto map = readDisparityMap(path, DisparityEncoding{4.0, 0.0});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QCOMPARE(map->width(), 6);
+        QCOMPARE(map->height(), 4);
+        QCOMPARE(double(map->pixels(1, 2)), big / 4.0);
+        QCOMPARE(double(map->pixels(3, 5)), 7.0 / 4.0);
+        QVERIFY(std::isnan(map->pixels(0, 0)));
+        QCOMPARE(cv::countNonZero(map->validMask()), 2);
+    }
+
+    void chosenInvalidValue()
+    {
+        cv::Mat1b stored(2, 3, uchar(255));
+        stored(0, 1) = 0;
+        const std::string path = file("invalid255.png");
+        QVERIFY(cv::imwrite(path, stored));
+        const auto map = readDisparityMap(path, DisparityEncoding{1.0, 255.0});
+        QVERIFY(map);
+        QCOMPARE(cv::countNonZero(map->validMask()), 1);
+        QCOMPARE(double(map->pixels(0, 1)), 0.0); // 0 is a real disparity when 255 marks invalid
+    }
+
+    void pfmRowsBottomToTop_data()
+    {
+        QTest::addColumn<bool>("littleEndian");
+        QTest::newRow("little endian (scale -1)") << true;
+        QTest::newRow("big endian (scale 1)") << false;
+    }
+
+    void pfmRowsBottomToTop()
+    {
+        QFETCH(bool, littleEndian);
+        cv::Mat1f image(3, 4);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 4; ++x)
+                image(y, x) = float(10 * y + x) + 0.25f;
+        image(0, 0) = std::numeric_limits<float>::infinity(); // Middlebury 2014's "unknown"
+        image(2, 3) = std::numeric_limits<float>::quiet_NaN();
+        const std::string path = file(littleEndian ? "le.pfm" : "be.pfm");
+        writePfm(path, image, littleEndian);
+
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QCOMPARE(map->height(), 3);
+        QCOMPARE(double(map->pixels(0, 1)), 1.25);  // top row first in memory
+        QCOMPARE(double(map->pixels(2, 0)), 20.25); // bottom row
+        QVERIFY(std::isnan(map->pixels(0, 0)));     // infinity is invalid
+        QVERIFY(std::isnan(map->pixels(2, 3)));     // NaN is invalid
+        QCOMPARE(cv::countNonZero(map->validMask()), 10);
+    }
+
+    void realGroundTruth()
+    {
+        const auto map = readDisparityMap(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png", DisparityEncoding{4.0, 0.0});
+        QVERIFY(map);
+        QCOMPARE(map->width(), 450);
+        QCOMPARE(map->height(), 375);
+        double lo = 0, hi = 0;
+        cv::minMaxLoc(map->pixels, &lo, &hi, nullptr, nullptr, map->validMask());
+        QCOMPARE(lo, 12.5); // the data set's documented range
+        QCOMPARE(hi, 52.75);
+    }
+
+    void badFiles_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("missing file") << "missing.png" << "no such file";
+        QTest::newRow("empty file") << "empty.png" << "the file is empty";
+        QTest::newRow("text, not an image") << "notes.png" << "not an image";
+        QTest::newRow("truncated PNG") << "truncated.png" << "truncated PNG";
+        QTest::newRow("colour image") << "colour.png" << "has 3 channels";
+        QTest::newRow("two columns") << "narrow.png" << "at least 3 columns";
+        QTest::newRow("a directory") << "folder" << "is a directory";
+    }
+
+    void badFiles()
+    {
+        QFETCH(QString, name);
+        QFETCH(QString, problem);
+        writeBytes(file("empty.png"), "");
+        writeBytes(file("notes.png"), "these are field notes, not a disparity map\n");
+        const std::string teddy = readAll(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png");
+        writeBytes(file("truncated.png"), teddy.substr(0, teddy.size() / 2));
+        cv::imwrite(file("colour.png"), cv::Mat3b(4, 4, cv::Vec3b(1, 2, 3)));
+        cv::imwrite(file("narrow.png"), cv::Mat1b(4, 2, uchar(9)));
+        QDir(m_dir.path()).mkdir(QStringLiteral("folder"));
+
+        const std::string path = m_dir.filePath(name).toStdString();
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY(!map);
+        const QString message = QString::fromStdString(map.error());
+        QVERIFY2(message.startsWith(QString::fromStdString(path)), qPrintable(message));
+        QVERIFY2(message.contains(problem), qPrintable(message));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestDisparityReader)
+#include "tst_disparityreader.moc"

@@ -1,0 +1,3 @@
+stereoavoid_add_test(tst_parametertable SOURCES tst_parametertable.cpp LIBRARIES StereoAvoid::Settings)
+stereoavoid_add_test(tst_settingsjson SOURCES tst_settingsjson.cpp LIBRARIES StereoAvoid::Settings)
+stereoavoid_add_test(tst_profilefile SOURCES tst_profilefile.cpp LIBRARIES StereoAvoid::Settings)
