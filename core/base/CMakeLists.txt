@@ -1,8 +1,11 @@
-# base: small helpers that every module may use (enum names, size text, the version).
+# base: small helpers that every module may use (enum names, size text, whole-file writes,
+# stage timings, the version).
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/base/Version.h @ONLY)
 stereoavoid_add_module(base
     SOURCES
         EnumNames.h
+        FileWrite.h FileWrite.cpp
+        Stopwatch.h
         SizeText.h
         Version.h.in
     PUBLIC Qt6::Core opencv_core)
