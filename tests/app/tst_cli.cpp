@@ -20,7 +20,7 @@
 
 namespace {
 
-const QString kTeddy = QStringLiteral(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png");
+const QString kTeddy = QStringLiteral(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png");
 const QString kBumblebee = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
 
 struct Run {
@@ -524,7 +524,7 @@ private slots:
     {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("problem");
-        const QString teddy = QStringLiteral(STEREOAVOID_TEST_DATA "/middlebury-teddy/");
+        const QString teddy = QStringLiteral(STEREOAVOID_TESTS_DATA "/middlebury-teddy/");
         QTest::newRow("left and right of different sizes")
             << QStringList{"--left", kBumblebee + "chair01_left.jpg", "--right", teddy + "im6.png"}
             << "im6.png: is 450x375 but the left image";
@@ -551,6 +551,10 @@ private slots:
     {
         QFETCH(QStringList, arguments);
         QFETCH(QString, problem);
+        for (const QString &argument : arguments) {
+            if (argument.startsWith(QLatin1String(STEREOAVOID_SHARED_DATA)) && !QFile::exists(argument))
+                QSKIP(qPrintable(argument + " is not there (shared data beside the repository)"));
+        }
         const Run r = run(QStringList{"--headless"} + arguments);
         QCOMPARE(r.exitCode, 3);
         QVERIFY(r.out.isEmpty());

@@ -18,12 +18,12 @@ struct GroundTruthScene {
 
 inline std::vector<GroundTruthScene> groundTruthScenes(const std::string &root, const std::string &shared)
 {
-    const std::string t = root + "/tests/data/", s = root + "/resources/samples/";
+    const std::string t = root + "/tests/data/";
     std::vector<GroundTruthScene> scenes{
         {"tsukuba", t + "middlebury-tsukuba/im3.png", t + "middlebury-tsukuba/im4.png",
          t + "middlebury-tsukuba/truedisp.row3.col3.pgm", 16, 16},
         {"venus", t + "middlebury-venus/im2.png", t + "middlebury-venus/im6.png", t + "middlebury-venus/disp2.pgm", 8, 32},
-        {"teddy", s + "middlebury-teddy/im2.png", s + "middlebury-teddy/im6.png", s + "middlebury-teddy/disp2.png", 4, 64},
+        {"teddy", t + "middlebury-teddy/im2.png", t + "middlebury-teddy/im6.png", t + "middlebury-teddy/disp2.png", 4, 64},
     };
     const std::string kitti = shared + "/kitti/stereo2012_training_000070/";
     if (std::filesystem::exists(kitti))

@@ -135,7 +135,7 @@ private slots:
         QFETCH(double, bottom);
         QFETCH(double, maxDisparity);
         QFETCH(int, bins);
-        const auto map = readDisparityMap(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png", {4.0, 0.0});
+        const auto map = readDisparityMap(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png", {4.0, 0.0});
         QVERIFY2(map.has_value(), map ? "" : map.error().c_str());
         QVERIFY(cv::countNonZero(map->validMask()) < map->width() * map->height()); // it has holes
         compareWithPlainLoop(*map, Band{top, bottom}, maxDisparity, bins);

@@ -288,7 +288,7 @@ private slots:
         QFETCH(double, threshold);
         QFETCH(double, top);
         QFETCH(double, bottom);
-        const std::string path = STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png";
+        const std::string path = STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png";
         const cv::Mat stored = cv::imread(path, cv::IMREAD_UNCHANGED);
         QCOMPARE(stored.type(), CV_8UC1);
         const auto map = readDisparityMap(path, DisparityEncoding{4.0, 0.0});

@@ -134,7 +134,7 @@ private slots:
 
     void realGroundTruth()
     {
-        const auto map = readDisparityMap(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png", DisparityEncoding{4.0, 0.0});
+        const auto map = readDisparityMap(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png", DisparityEncoding{4.0, 0.0});
         QVERIFY(map);
         QCOMPARE(map->width(), 450);
         QCOMPARE(map->height(), 375);
@@ -163,7 +163,7 @@ private slots:
         QFETCH(QString, problem);
         writeBytes(file("empty.png"), "");
         writeBytes(file("notes.png"), "these are field notes, not a disparity map\n");
-        const std::string teddy = readAll(STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png");
+        const std::string teddy = readAll(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png");
         writeBytes(file("truncated.png"), teddy.substr(0, teddy.size() / 2));
         cv::imwrite(file("colour.png"), cv::Mat3b(4, 4, cv::Vec3b(1, 2, 3)));
         cv::imwrite(file("narrow.png"), cv::Mat1b(4, 2, uchar(9)));

@@ -1,5 +1,5 @@
 # Makes the Debian package and checks what is in it: the program, its desktop entry, its icon,
-# its metadata, and a packaged program that runs.
+# its metadata, its copyright file, and a packaged program that runs.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
@@ -26,9 +26,22 @@ execute_process(COMMAND dpkg-deb -x ${debs} "${WORK_DIR}/root" RESULT_VARIABLE r
 foreach(path usr/bin/stereo-avoid
              usr/share/applications/stereo-avoid.desktop
              usr/share/icons/hicolor/scalable/apps/stereo-avoid.svg
-             usr/share/metainfo/org.stereoavoid.StereoAvoid.metainfo.xml)
+             usr/share/metainfo/org.stereoavoid.StereoAvoid.metainfo.xml
+             usr/share/doc/stereo-avoid/copyright
+             usr/share/doc/stereo-avoid/samples/bumblebee2/BoofCV-Data_LICENSE.TXT)
     if(NOT EXISTS "${WORK_DIR}/root/${path}")
         message(FATAL_ERROR "the package lacks ${path}")
+    endif()
+endforeach()
+
+# The copyright file is machine-readable (DEP-5) and names the bundled sample's author and licence.
+file(READ "${WORK_DIR}/root/usr/share/doc/stereo-avoid/copyright" copyright)
+foreach(needed "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/"
+               "Files: resources/samples/bumblebee2/*.jpg" "Peter Abeles" "License: CC-BY-4.0" "License: Expat"
+               "Scharstein")
+    string(FIND "${copyright}" "${needed}" at)
+    if(at EQUAL -1)
+        message(FATAL_ERROR "usr/share/doc/stereo-avoid/copyright lacks '${needed}'")
     endif()
 endforeach()
 

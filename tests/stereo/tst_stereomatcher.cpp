@@ -26,8 +26,8 @@ Scene scene(const QString &name)
                 d + "/middlebury-tsukuba/truedisp.row3.col3.pgm", 16, 16};
     if (name == QLatin1String("venus"))
         return {d + "/middlebury-venus/im2.png", d + "/middlebury-venus/im6.png", d + "/middlebury-venus/disp2.pgm", 8, 32};
-    return {STEREOAVOID_TEST_DATA "/middlebury-teddy/im2.png", STEREOAVOID_TEST_DATA "/middlebury-teddy/im6.png",
-            STEREOAVOID_TEST_DATA "/middlebury-teddy/disp2.png", 4, 64};
+    return {STEREOAVOID_TESTS_DATA "/middlebury-teddy/im2.png", STEREOAVOID_TESTS_DATA "/middlebury-teddy/im6.png",
+            STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png", 4, 64};
 }
 
 // OpenCV's samples/cpp/stereo_match.cpp settings, the reference our defaults must match or beat.
