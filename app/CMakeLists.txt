@@ -3,6 +3,7 @@ add_library(stereoavoid_app STATIC
     CommandLine.h CommandLine.cpp
     ExitCode.h
     HeadlessRun.h HeadlessRun.cpp
+    SourceEndWatch.h
     SweepOutput.h SweepOutput.cpp
     CalibrateRun.h CalibrateRun.cpp
 )

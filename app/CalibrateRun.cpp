@@ -1,12 +1,12 @@
 #include "app/CalibrateRun.h"
 
 #include "app/ExitCode.h"
-#include "core/calibration/CalibrationReader.h"
+#include "core/base/FileWrite.h"
+#include "core/calibration/CalibrationWriter.h"
 #include "core/io/CalibrationFolder.h"
 
 #include <QDir>
 #include <QRegularExpression>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -42,12 +42,6 @@ QByteArray rosCameraInfo(const QString &name, ImageSize size, const Eigen::Matri
       << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << rows(P) << "]\n";
     s.flush();
     return text.toUtf8();
-}
-
-bool writeWhole(const QString &path, const QByteArray &bytes)
-{
-    QSaveFile file(path);
-    return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() && file.commit();
 }
 
 } // namespace
@@ -108,9 +102,10 @@ int runCalibration(const CalibrateOptions &options, QTextStream &out, QTextStrea
         const QDir dir(options.rosOutput);
         if (!QDir().mkpath(options.rosOutput))
             return fail(ExitBadInput, options.rosOutput + QStringLiteral(": cannot create the folder"));
-        if (!writeWhole(dir.filePath(QStringLiteral("left.yaml")), rosCameraInfo(QStringLiteral("left"), c.imageSize, c.K1, c.D1, c.R1, c.P1))
-            || !writeWhole(dir.filePath(QStringLiteral("right.yaml")),
-                           rosCameraInfo(QStringLiteral("right"), c.imageSize, c.K2, c.D2, c.R2, c.P2)))
+        if (!writeWholeFile(dir.filePath(QStringLiteral("left.yaml")),
+                            rosCameraInfo(QStringLiteral("left"), c.imageSize, c.K1, c.D1, c.R1, c.P1))
+            || !writeWholeFile(dir.filePath(QStringLiteral("right.yaml")),
+                               rosCameraInfo(QStringLiteral("right"), c.imageSize, c.K2, c.D2, c.R2, c.P2)))
             return fail(ExitBadInput, options.rosOutput + QStringLiteral(": the camera_info files cannot be written"));
         out << "ROS camera_info written: " << dir.filePath(QStringLiteral("left.yaml")) << ", "
             << dir.filePath(QStringLiteral("right.yaml")) << '\n';

@@ -47,8 +47,9 @@ struct RunOptions {
 };
 
 // The stereo-avoid command line, built from the parameter table so that option names, ranges
-// and help are the same as in profiles and the tuning panel. It is read before any application
-// object exists, so that a bad option or a headless run never needs a display.
+// and help are the same as in profiles and the tuning panel, and from a table of its own options
+// (sources, modes, outputs). It is read before any application object exists, so that a bad
+// option or a headless run never needs a display.
 class CommandLine
 {
 public:

@@ -1,6 +1,7 @@
 #include "app/HeadlessRun.h"
 
 #include "app/ExitCode.h"
+#include "app/SourceEndWatch.h"
 #include "core/calibration/CalibrationReader.h"
 #include "core/decision/Decision.h"
 #include "core/disparity/DisparityReader.h"
@@ -15,7 +16,6 @@
 
 #include <QDir>
 #include <QEventLoop>
-#include <QTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 
@@ -238,7 +238,6 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     QEventLoop loop;
     int exitCode = ExitDone;
     long long done = 0;
-    bool ended = false;
     const auto finish = [&](int code) {
         exitCode = code;
         pipeline.stop();
@@ -278,13 +277,7 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     });
     QObject::connect(&pipeline, &Pipeline::recordingStopped, &loop,
                      [&](const QString &message) { err << "stereo-avoid: " << message << Qt::endl; });
-    QObject::connect(&pipeline, &Pipeline::sourceEnded, &loop, [&] { ended = true; });
-    QTimer idleCheck;
-    QObject::connect(&idleCheck, &QTimer::timeout, &loop, [&] {
-        if (ended && pipeline.isIdle() && pipeline.isRunning())
-            finish(ExitDone);
-    });
-    idleCheck.start(20);
+    SourceEndWatch sourceEnd(pipeline, [&] { finish(ExitDone); });
     link.setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
     pipeline.start();
     loop.exec();

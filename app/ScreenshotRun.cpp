@@ -2,6 +2,7 @@
 
 #include "app/ExitCode.h"
 #include "app/GuiStart.h"
+#include "app/SourceEndWatch.h"
 #include "core/io/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
@@ -10,7 +11,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QTimer>
 
 namespace stereoavoid {
 
@@ -58,7 +58,6 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
 
     int exitCode = ExitDone;
     long long saved = 0;
-    bool ended = false;
     const auto finish = [&](int code) {
         exitCode = code;
         pipeline.stop();
@@ -90,13 +89,7 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         err << "stereo-avoid: " << message << Qt::endl;
         finish(ExitBadInput);
     });
-    QObject::connect(&pipeline, &Pipeline::sourceEnded, &window, [&] { ended = true; });
-    QTimer idleCheck;
-    QObject::connect(&idleCheck, &QTimer::timeout, &window, [&] {
-        if (ended && pipeline.isIdle() && pipeline.isRunning())
-            finish(ExitDone);
-    });
-    idleCheck.start(20);
+    SourceEndWatch sourceEnd(pipeline, [&] { finish(ExitDone); });
     QCoreApplication::exec();
     pipeline.stop();
     return exitCode;

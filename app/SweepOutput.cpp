@@ -1,12 +1,12 @@
 #include "app/SweepOutput.h"
 
+#include "core/base/FileWrite.h"
 #include "core/io/ReportWriter.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 namespace stereoavoid {
 
@@ -85,8 +85,7 @@ std::expected<void, std::string> SweepOutput::finish(QStringList *summaryLines)
                                                    .toJson(QJsonDocument::Compact));
         }
     }
-    QSaveFile file(summaryPath());
-    if (!file.open(QIODevice::WriteOnly) || file.write(summary) != summary.size() || !file.commit())
+    if (!writeWholeFile(summaryPath(), summary))
         return std::unexpected(summaryPath().toStdString() + ": cannot be written");
     if (m_plot) {
         const QString title = QStringLiteral("Suggestions per setting (%1 frames)").arg(m_counts.empty() ? 0 : m_counts[0].total());

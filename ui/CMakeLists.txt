@@ -11,13 +11,16 @@ add_library(stereoavoid_ui STATIC
     DisparityColorizer.h DisparityColorizer.cpp
     WindowOverlayView.h WindowOverlayView.cpp
     MainWindow.h MainWindow.cpp
+    StatusReadouts.h StatusReadouts.cpp
     AxisTicks.h
+    PlotPalette.h
     ColorBar.h ColorBar.cpp
     DisparityHistogram.h DisparityHistogram.cpp
     SuggestionTimeline.h SuggestionTimeline.cpp
     FractionBar.h FractionBar.cpp
     ParameterPanel.h ParameterPanel.cpp
     CalibrationWizard.h CalibrationWizard.cpp
+    CalibrationPictures.h CalibrationPictures.cpp
     TeleopPanel.h TeleopPanel.cpp
     TeleopView.h TeleopView.cpp
 )

@@ -1,13 +1,9 @@
 #include "ui/CalibrationWizard.h"
 
-#include "core/calibration/CalibrationReader.h"
-#include "core/io/ImagePairReader.h"
-#include "core/stereo/Rectifier.h"
-#include "core/io/StereoPairListing.h"
+#include "core/calibration/CalibrationWriter.h"
+#include "core/io/CalibrationFolder.h"
+#include "ui/CalibrationPictures.h"
 #include "ui/ImageConversion.h"
-
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -16,18 +12,11 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
-#include <QPainter>
-#include <QPainterPath>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include <algorithm>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <thread>
 
 namespace stereoavoid {
 
@@ -38,53 +27,8 @@ constexpr int kCoverageWidth = 320;
 constexpr int kPreviewWidth = 640;
 constexpr int kPreviewRowStep = 24; // pixels of the rectified images between drawn rows
 constexpr std::chrono::milliseconds kAutoCollectInterval{1500};
-// A collected board whose corners lie this close (mean, as a share of the image width) to a kept
-// pair's adds nothing: the operator has not moved it.
-constexpr double kSameViewShare = 0.03;
 
-// The pair side by side, scaled down, with the board's corners drawn (OpenCV's colours for a
-// found board; red circles for corners found without a match).
-QImage thumbnail(const cv::Mat &left, const cv::Mat &right, const PairOutcome &p, cv::Size board)
-{
-    if (left.empty() || right.empty() || left.size() != right.size())
-        return {};
-    const double scale = double(kThumbnailWidth) / (2.0 * left.cols);
-    const auto small = [&](const cv::Mat &image, const std::vector<cv::Point2f> &corners, bool found) {
-        cv::Mat out;
-        cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
-        if (out.channels() == 1)
-            cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
-        else if (out.channels() == 4)
-            cv::cvtColor(out, out, cv::COLOR_BGRA2BGR);
-        if (!corners.empty()) {
-            std::vector<cv::Point2f> scaled;
-            for (const cv::Point2f &c : corners)
-                scaled.emplace_back(float(c.x * scale), float(c.y * scale));
-            cv::drawChessboardCorners(out, board, scaled, found);
-        }
-        return out;
-    };
-    cv::Mat both;
-    cv::hconcat(small(left, p.leftCorners, p.used), small(right, p.rightCorners, p.used), both);
-    return toQImage(both);
-}
-
-// The rectified pair side by side with rows drawn across both: matching points lie on one row.
-QImage rectifiedPreview(const StereoCalibration &calibration, const cv::Mat &left, const cv::Mat &right)
-{
-    Rectifier rectifier;
-    rectifier.setCalibration(calibration);
-    cv::Mat l, r;
-    if (left.empty() || !rectifier.rectify(left, right, l, r))
-        return {};
-    cv::Mat both;
-    cv::hconcat(l, r, both);
-    if (both.channels() == 1)
-        cv::cvtColor(both, both, cv::COLOR_GRAY2BGR);
-    for (int y = kPreviewRowStep / 2; y < both.rows; y += kPreviewRowStep)
-        cv::line(both, cv::Point(0, y), cv::Point(both.cols - 1, y), cv::Scalar(0, 255, 0), 1, cv::LINE_AA);
-    return toQImage(both);
-}
+QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 QString figuresText(const CalibrationOutcome &o)
 {
@@ -110,72 +54,7 @@ QString figuresText(const CalibrationOutcome &o)
 
 } // namespace
 
-struct CalibrationWizard::Pair {
-    quint64 id = 0; // stable while pairs before it are removed
-    bool automatic = false; // collected automatically: dropped when it adds nothing
-    QString name;
-    QString leftPath; // empty for a live pair
-    QString rightPath;
-    cv::Mat left; // empty until read
-    cv::Mat right;
-    std::optional<PairOutcome> outcome; // empty until detected
-    QListWidgetItem *item = nullptr;
-};
-
-// One worker thread running jobs in order: detections, then a calibration. Jobs check the
-// generation they were queued for and give up when it is stale.
-class CalibrationWizard::Jobs
-{
-public:
-    Jobs() : m_thread([this] { run(); }) {}
-
-    ~Jobs()
-    {
-        {
-            std::lock_guard lock(m_mutex);
-            m_stop = true;
-            m_queue.clear();
-        }
-        m_wake.notify_one();
-        // Bounded: a detection takes well under a second, a calibration a few seconds at most.
-        m_thread.join();
-    }
-
-    void post(std::function<void()> job)
-    {
-        {
-            std::lock_guard lock(m_mutex);
-            m_queue.push_back(std::move(job));
-        }
-        m_wake.notify_one();
-    }
-
-private:
-    void run()
-    {
-        for (;;) {
-            std::function<void()> job;
-            {
-                std::unique_lock lock(m_mutex);
-                m_wake.wait(lock, [this] { return m_stop || !m_queue.empty(); });
-                if (m_stop)
-                    return;
-                job = std::move(m_queue.front());
-                m_queue.pop_front();
-            }
-            job();
-        }
-    }
-
-    std::mutex m_mutex;
-    std::condition_variable m_wake;
-    std::deque<std::function<void()>> m_queue;
-    bool m_stop = false;
-    std::thread m_thread; // last: starts once the rest is built
-};
-
-CalibrationWizard::CalibrationWizard(QWidget *parent)
-    : QDialog(parent), m_generation(std::make_shared<std::atomic<quint64>>(0)), m_jobs(std::make_unique<Jobs>())
+CalibrationWizard::CalibrationWizard(QWidget *parent) : QDialog(parent)
 {
     setWindowTitle(tr("Stereo calibration"));
     setModal(false);
@@ -189,15 +68,25 @@ CalibrationWizard::CalibrationWizard(QWidget *parent)
     m_autoTimer.setInterval(kAutoCollectInterval);
     connect(&m_autoTimer, &QTimer::timeout, this, &CalibrationWizard::collectTick);
     buildUi();
+    m_session.setBoard(board());
+    m_session.setPreview([](const StereoCalibration &calibration, const cv::Mat &left, const cv::Mat &right) {
+        return rectifiedPreview(calibration, left, right, kPreviewRowStep);
+    });
+    connect(&m_session, &CalibrationSession::pairAdded, this, &CalibrationWizard::showAdded);
+    connect(&m_session, &CalibrationSession::detectionStarted, this, &CalibrationWizard::showDetecting);
+    connect(&m_session, &CalibrationSession::pairDetected, this, &CalibrationWizard::showVerdict);
+    connect(&m_session, &CalibrationSession::pairDropped, this, &CalibrationWizard::removeDropped);
+    connect(&m_session, &CalibrationSession::calibrationFinished, this, &CalibrationWizard::showCalibration);
+    connect(&m_session, &CalibrationSession::outcomeVoided, this, &CalibrationWizard::clearFigures);
+    connect(&m_session, &CalibrationSession::cleared, this, [this] {
+        m_list->clear();
+        updateCoverage();
+        updateState();
+    });
     updateState();
 }
 
-CalibrationWizard::~CalibrationWizard()
-{
-    // Stop the worker before the pairs and widgets it reports to go away.
-    m_generation->fetch_add(1);
-    m_jobs.reset();
-}
+CalibrationWizard::~CalibrationWizard() = default;
 
 void CalibrationWizard::buildUi()
 {
@@ -297,10 +186,7 @@ void CalibrationWizard::buildUi()
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(m_cols, &QSpinBox::valueChanged, this, &CalibrationWizard::boardChanged);
     connect(m_rows, &QSpinBox::valueChanged, this, &CalibrationWizard::boardChanged);
-    connect(m_square, &QDoubleSpinBox::valueChanged, this, [this] {
-        invalidateOutcome();
-        updateState();
-    });
+    connect(m_square, &QDoubleSpinBox::valueChanged, this, &CalibrationWizard::boardChanged);
 }
 
 void CalibrationWizard::setChoosers(Choosers choosers)
@@ -321,7 +207,7 @@ void CalibrationWizard::setLiveSource(LiveSource source)
 
 void CalibrationWizard::setBoard(const ChessboardSpec &board)
 {
-    const QSignalBlocker blockCols(m_cols), blockRows(m_rows);
+    const QSignalBlocker blockCols(m_cols), blockRows(m_rows), blockSquare(m_square);
     m_cols->setValue(board.innerCorners.width);
     m_rows->setValue(board.innerCorners.height);
     m_square->setValue(board.squareMetres);
@@ -333,17 +219,11 @@ ChessboardSpec CalibrationWizard::board() const
     return ChessboardSpec{cv::Size(m_cols->value(), m_rows->value()), m_square->value()};
 }
 
-int CalibrationWizard::pairCount() const
+void CalibrationWizard::boardChanged()
 {
-    return static_cast<int>(m_pairs.size());
-}
-
-int CalibrationWizard::acceptedCount() const
-{
-    int accepted = 0;
-    for (const Pair &p : m_pairs)
-        accepted += p.outcome && p.outcome->used ? 1 : 0;
-    return accepted;
+    m_session.setBoard(board());
+    updateCoverage();
+    updateState();
 }
 
 void CalibrationWizard::chooseFolder()
@@ -355,34 +235,19 @@ void CalibrationWizard::chooseFolder()
 
 bool CalibrationWizard::loadFolder(const QString &folder)
 {
-    const auto files = listStereoPairs(folder.toStdString());
-    if (!files) {
-        showError(QString::fromStdString(files.error()));
-        return false;
-    }
-    if (files->empty()) {
-        showError(tr("%1: no stereo pairs (NAME_left/NAME_right, leftNN/rightNN, left/ + right/)").arg(folder));
-        return false;
-    }
     m_lastError.clear();
-    for (const StereoPairFiles &f : *files) {
-        Pair p;
-        p.id = m_nextPairId++;
-        p.name = QString::fromStdString(f.name);
-        p.leftPath = QString::fromStdString(f.left);
-        p.rightPath = QString::fromStdString(f.right);
-        p.item = new QListWidgetItem(p.name + tr(": detecting..."), m_list);
-        m_pairs.push_back(std::move(p));
-        queueDetection(pairCount() - 1);
+    if (const auto added = addFolderPairs(m_session, folder.toStdString()); !added) {
+        showError(qs(added.error()));
+        return false;
     }
-    invalidateOutcome();
     updateState();
     return true;
 }
 
 void CalibrationWizard::addPair(const cv::Mat &left, const cv::Mat &right)
 {
-    addLiveFrame(LiveFrame{left, right, -1}, false);
+    m_session.addLiveFrame(LiveFrame{left, right, -1});
+    updateState();
 }
 
 bool CalibrationWizard::addLivePair()
@@ -393,7 +258,8 @@ bool CalibrationWizard::addLivePair()
         return false;
     }
     m_lastError.clear();
-    addLiveFrame(*frame, false);
+    m_session.addLiveFrame(*frame);
+    updateState();
     return true;
 }
 
@@ -417,161 +283,62 @@ void CalibrationWizard::setAutoCollect(bool on)
 
 void CalibrationWizard::collectTick()
 {
-    // One frame at a time: the next waits until this one is detected, and nothing is added
-    // while a calibration runs.
+    // The source is asked only when the session can take a frame: one at a time.
     if (!m_liveSource || isBusy())
         return;
-    const auto frame = m_liveSource();
-    if (!frame || frame->left.empty() || frame->sequence == m_lastLiveSequence)
-        return; // nothing new (paused, or the source is slower than the interval)
-    addLiveFrame(*frame, true);
-}
-
-void CalibrationWizard::addLiveFrame(const LiveFrame &frame, bool automatic)
-{
-    m_lastLiveSequence = frame.sequence;
-    Pair p;
-    p.id = m_nextPairId++;
-    p.automatic = automatic;
-    p.name = frame.sequence >= 0 ? tr("live %1 (frame %2)").arg(++m_liveCount).arg(frame.sequence)
-                                 : tr("live %1").arg(++m_liveCount);
-    // Copies: the pair must not change under the detection.
-    p.left = frame.left.clone();
-    p.right = frame.right.clone();
-    p.item = new QListWidgetItem(p.name + tr(": detecting..."), m_list);
-    m_pairs.push_back(std::move(p));
-    queueDetection(pairCount() - 1);
-    if (!automatic)
-        invalidateOutcome(); // a collected frame only once it is kept
-    updateState();
-}
-
-int CalibrationWizard::indexOf(quint64 id) const
-{
-    for (int i = 0; i < pairCount(); ++i) {
-        if (m_pairs[static_cast<std::size_t>(i)].id == id)
-            return i;
-    }
-    return -1;
-}
-
-int CalibrationWizard::sameViewAs(int index) const
-{
-    const Pair &p = m_pairs[static_cast<std::size_t>(index)];
-    const std::vector<cv::Point2f> &corners = p.outcome->leftCorners;
-    const double limit = kSameViewShare * p.outcome->imageSize.width;
-    for (int i = 0; i < pairCount(); ++i) {
-        const Pair &other = m_pairs[static_cast<std::size_t>(i)];
-        if (i == index || !other.outcome || !other.outcome->used || other.outcome->leftCorners.size() != corners.size())
-            continue;
-        double sum = 0.0;
-        for (std::size_t k = 0; k < corners.size(); ++k)
-            sum += cv::norm(corners[k] - other.outcome->leftCorners[k]);
-        if (!corners.empty() && sum / double(corners.size()) < limit)
-            return i;
-    }
-    return -1;
-}
-
-void CalibrationWizard::removePair(int index)
-{
-    delete m_pairs[static_cast<std::size_t>(index)].item;
-    m_pairs.erase(m_pairs.begin() + index);
+    if (const auto frame = m_liveSource(); frame && m_session.collect(*frame))
+        updateState();
 }
 
 void CalibrationWizard::clearPairs()
 {
-    m_generation->fetch_add(1);
-    m_autoSkipped = 0;
-    m_pairs.clear();
-    m_list->clear();
-    m_pendingDetections = 0;
-    m_liveCount = 0;
     m_lastError.clear();
-    invalidateOutcome();
-    updateCoverage();
-    updateState();
+    m_session.clear();
 }
 
-void CalibrationWizard::queueDetection(int index)
+void CalibrationWizard::showAdded(int index)
 {
-    Pair &p = m_pairs[static_cast<std::size_t>(index)];
-    p.outcome.reset();
-    p.item->setText(p.name + tr(": detecting..."));
-    p.item->setIcon({});
-    ++m_pendingDetections;
-    const quint64 generation = m_generation->load();
-    const cv::Size board(m_cols->value(), m_rows->value());
-    m_jobs->post([this, id = p.id, generation, board, name = p.name.toStdString(), leftPath = p.leftPath.toStdString(),
-                  rightPath = p.rightPath.toStdString(), left = p.left, right = p.right,
-                  current = m_generation]() mutable {
-        if (current->load() != generation)
-            return;
-        PairOutcome outcome;
-        if (left.empty() && !leftPath.empty()) {
-            auto l = readImage(leftPath);
-            auto r = l ? readImage(rightPath) : std::expected<cv::Mat, std::string>();
-            if (l && r) {
-                left = *l;
-                right = *r;
-            } else {
-                outcome.rejectedBecause = !l ? l.error() : r.error();
-            }
-        }
-        if (outcome.rejectedBecause.empty())
-            outcome = detectChessboardPair(left, right, board, name);
-        outcome.name = name;
-        outcome.left = leftPath;
-        outcome.right = rightPath;
-        QImage thumb = thumbnail(left, right, outcome, board);
-        QMetaObject::invokeMethod(
-            this,
-            [this, id, generation, left, right, outcome = std::move(outcome), thumb = std::move(thumb)]() mutable {
-                detected(id, generation, left, right, std::move(outcome), std::move(thumb));
-            },
-            Qt::QueuedConnection);
-    });
+    m_list->insertItem(index, pairText(m_session.pair(index)));
 }
 
-void CalibrationWizard::detected(quint64 id, quint64 generation, cv::Mat left, cv::Mat right, PairOutcome outcome,
-                                 QImage thumbnailImage)
+void CalibrationWizard::showDetecting(int index)
 {
-    const int index = indexOf(id);
-    if (generation != m_generation->load() || index < 0)
-        return; // the pairs or the board changed meanwhile
-    --m_pendingDetections;
-    Pair &p = m_pairs[static_cast<std::size_t>(index)];
-    p.left = std::move(left);
-    p.right = std::move(right);
-    p.outcome = std::move(outcome);
-    if (p.automatic && (!p.outcome->used || sameViewAs(index) >= 0)) {
-        ++m_autoSkipped;
-        m_lastSkipReason = p.outcome->used ? tr("%1, the board stands where a kept pair has it").arg(p.name)
-                                           : tr("%1, %2").arg(p.name, QString::fromStdString(p.outcome->rejectedBecause));
-        removePair(index);
-        updateState();
-        return;
-    }
-    if (p.automatic)
-        invalidateOutcome();
-    p.item->setIcon(QIcon(QPixmap::fromImage(thumbnailImage)));
-    p.item->setText(pairText(p));
-    p.item->setToolTip(QString::fromStdString(p.outcome->left + "\n" + p.outcome->right));
-    p.item->setData(Qt::UserRole, p.outcome->used);
-    p.item->setForeground(p.outcome->used ? palette().color(QPalette::Text) : QColor(200, 40, 40));
+    QListWidgetItem *item = m_list->item(index);
+    item->setText(pairText(m_session.pair(index)));
+    item->setIcon({});
+}
+
+void CalibrationWizard::showVerdict(int index)
+{
+    const CalibrationPair &p = m_session.pair(index);
+    const PairOutcome &o = *p.outcome;
+    QListWidgetItem *item = m_list->item(index);
+    // Built here: a thumbnail takes well under a millisecond.
+    item->setIcon(QIcon(QPixmap::fromImage(pairThumbnail(p.left, p.right, o, board().innerCorners, kThumbnailWidth))));
+    item->setText(pairText(p));
+    item->setToolTip(qs(o.left + "\n" + o.right));
+    item->setData(Qt::UserRole, o.used);
+    item->setForeground(o.used ? palette().color(QPalette::Text) : QColor(200, 40, 40));
     updateCoverage();
     updateState();
     emit pairDetected(index);
 }
 
-QString CalibrationWizard::pairText(const Pair &p) const
+void CalibrationWizard::removeDropped(int index)
 {
+    delete m_list->takeItem(index);
+    updateState();
+}
+
+QString CalibrationWizard::pairText(const CalibrationPair &p) const
+{
+    const QString name = qs(p.name);
     if (!p.outcome)
-        return p.name + tr(": detecting...");
+        return name + tr(": detecting...");
     const PairOutcome &o = *p.outcome;
     if (!o.used)
-        return p.name + tr(": rejected, %1").arg(QString::fromStdString(o.rejectedBecause));
-    QString text = p.name + tr(": accepted");
+        return name + tr(": rejected, %1").arg(qs(o.rejectedBecause));
+    QString text = name + tr(": accepted");
     if (o.reordered)
         text += tr(" (right corners reversed to match)");
     if (std::isfinite(o.rmsLeft))
@@ -579,106 +346,47 @@ QString CalibrationWizard::pairText(const Pair &p) const
     return text;
 }
 
-void CalibrationWizard::boardChanged()
-{
-    m_generation->fetch_add(1);
-    m_pendingDetections = 0;
-    invalidateOutcome();
-    for (int i = 0; i < pairCount(); ++i)
-        queueDetection(i);
-    updateCoverage();
-    updateState();
-}
-
 void CalibrationWizard::calibrate()
 {
-    if (isBusy() || m_pairs.empty())
+    if (isBusy() || pairCount() == 0)
         return;
     setAutoCollect(false); // the operator has what they wanted; new views would void the result
-    std::vector<PairOutcome> detections;
-    std::vector<cv::Mat> sample; // for advice on the board size
-    cv::Mat previewLeft, previewRight;
-    for (const Pair &p : m_pairs) {
-        if (!p.outcome)
-            continue;
-        detections.push_back(*p.outcome);
-        if (sample.size() < 4 && !p.left.empty())
-            sample.push_back(p.left);
-        if (previewLeft.empty() && p.outcome->used) {
-            previewLeft = p.left;
-            previewRight = p.right;
-        }
-    }
-    m_calibrating = true;
+    m_session.calibrate();
     m_lastError.clear();
     m_status->setText(tr("Calibrating from %1 pairs...").arg(acceptedCount()));
     updateState();
-    const quint64 generation = m_generation->load();
-    m_jobs->post([this, generation, detections = std::move(detections), sample = std::move(sample), spec = board(),
-                  previewLeft, previewRight, current = m_generation]() mutable {
-        if (current->load() != generation)
-            return;
-        std::expected<CalibrationOutcome, std::string> result;
-        const bool anyBoard = std::any_of(detections.begin(), detections.end(), [](const PairOutcome &p) {
-            return !p.leftCorners.empty() || !p.rightCorners.empty();
-        });
-        if (!anyBoard) {
-            std::string message = "no chessboard of " + std::to_string(spec.innerCorners.width) + "x"
-                + std::to_string(spec.innerCorners.height) + " inner corners was found in any of the "
-                + std::to_string(detections.size()) + " pairs";
-            const std::string advice = boardSizeAdvice(sample, spec.innerCorners);
-            result = std::unexpected(advice.empty() ? message : message + "; " + advice);
-        } else {
-            result = calibrateDetectedPairs(std::move(detections), spec);
-        }
-        QImage preview;
-        if (result)
-            preview = rectifiedPreview(result->calibration, previewLeft, previewRight);
-        QMetaObject::invokeMethod(
-            this,
-            [this, generation, result = std::move(result), preview = std::move(preview)]() mutable {
-                calibrated(generation, std::move(result), std::move(preview));
-            },
-            Qt::QueuedConnection);
-    });
 }
 
-void CalibrationWizard::calibrated(quint64 generation, std::expected<CalibrationOutcome, std::string> result,
-                                   QImage preview)
+void CalibrationWizard::showCalibration(bool succeeded)
 {
-    if (generation != m_generation->load())
-        return;
-    m_calibrating = false;
-    if (!result) {
-        showError(QString::fromStdString(result.error()));
+    if (!succeeded) {
+        showError(qs(m_session.calibrationError()));
         updateState();
         emit calibrationFinished(false);
         return;
     }
-    m_outcome = std::move(*result);
-    // The calibration's verdicts (and per-pair errors) replace the detection's.
-    std::size_t next = 0;
-    for (Pair &p : m_pairs) {
-        if (!p.outcome || next >= m_outcome->pairs.size())
+    const CalibrationOutcome &o = *m_session.outcome();
+    for (int i = 0; i < pairCount(); ++i) {
+        const CalibrationPair &p = m_session.pair(i);
+        if (!p.outcome)
             continue;
-        p.outcome = m_outcome->pairs[next++];
-        p.item->setText(pairText(p));
-        p.item->setData(Qt::UserRole, p.outcome->used);
+        m_list->item(i)->setText(pairText(p));
+        m_list->item(i)->setData(Qt::UserRole, p.outcome->used);
     }
-    m_figures->setText(figuresText(*m_outcome));
-    const QPixmap pixmap = QPixmap::fromImage(preview);
-    m_preview->setPixmap(pixmap.isNull() ? pixmap : pixmap.scaledToWidth(kPreviewWidth, Qt::SmoothTransformation));
-    m_status->setText(tr("Calibrated: stereo RMS %1 px, baseline %2 m").arg(m_outcome->rmsStereo, 0, 'f', 3)
-                          .arg(m_outcome->baselineMetres, 0, 'f', 4));
+    m_figures->setText(figuresText(o));
+    const QPixmap preview = QPixmap::fromImage(toQImage(m_session.preview()));
+    m_preview->setPixmap(preview.isNull() ? preview : preview.scaledToWidth(kPreviewWidth, Qt::SmoothTransformation));
+    m_status->setText(tr("Calibrated: stereo RMS %1 px, baseline %2 m").arg(o.rmsStereo, 0, 'f', 3)
+                          .arg(o.baselineMetres, 0, 'f', 4));
     updateCoverage();
     updateState();
     emit calibrationFinished(true);
-    emit calibrationReady(m_outcome->calibration, QString());
+    emit calibrationReady(o.calibration, QString());
 }
 
 void CalibrationWizard::save()
 {
-    if (!m_outcome)
+    if (!outcome())
         return;
     const QString path = m_choosers.saveFile ? m_choosers.saveFile(this) : QString();
     if (!path.isEmpty())
@@ -687,15 +395,15 @@ void CalibrationWizard::save()
 
 bool CalibrationWizard::saveTo(const QString &path)
 {
-    if (!m_outcome) {
+    if (!outcome()) {
         showError(tr("nothing to save: calibrate first"));
         return false;
     }
-    StereoCalibration calibration = m_outcome->calibration;
+    StereoCalibration calibration = outcome()->calibration;
     calibration.source = path.toStdString();
     const auto written = writeCalibration(calibration, path.toStdString());
     if (!written) {
-        showError(QString::fromStdString(written.error()));
+        showError(qs(written.error()));
         return false;
     }
     m_lastError.clear();
@@ -704,96 +412,53 @@ bool CalibrationWizard::saveTo(const QString &path)
     return true;
 }
 
-void CalibrationWizard::invalidateOutcome()
+void CalibrationWizard::clearFigures()
 {
-    if (m_calibrating) {
-        // The running calibration is for other pairs: drop its result when it comes.
-        m_generation->fetch_add(1);
-        m_calibrating = false;
-        // Detections queued under the old generation would be dropped too: queue them again.
-        m_pendingDetections = 0;
-        for (int i = 0; i < pairCount(); ++i) {
-            if (!m_pairs[static_cast<std::size_t>(i)].outcome)
-                queueDetection(i);
-        }
-    }
-    m_outcome.reset();
     m_figures->clear();
     m_preview->clear();
 }
 
 void CalibrationWizard::updateCoverage()
 {
-    ImageSize size;
-    for (const Pair &p : m_pairs) {
-        if (p.outcome && p.outcome->used) {
-            size = p.outcome->imageSize;
-            break;
-        }
-    }
-    if (size.width <= 0) {
+    const BoardCoverage coverage = m_session.coverage();
+    const QImage picture = coveragePicture(coverage);
+    if (picture.isNull()) {
         m_coverage->setText(tr("No accepted pair yet"));
+        m_coverage->setToolTip({});
         return;
     }
-    // Board outlines filled faintly, corners as dots: gaps show where the image lacks views (the
-    // edges and corners matter most for the distortion).
-    QImage image(size.width, size.height, QImage::Format_RGB32);
-    image.fill(QColor(30, 30, 30));
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
-    const cv::Size grid(m_cols->value(), m_rows->value());
-    const auto drawBoard = [&](const std::vector<cv::Point2f> &corners, QColor colour) {
-        if (corners.size() != static_cast<std::size_t>(grid.area()))
-            return;
-        const std::size_t w = static_cast<std::size_t>(grid.width);
-        const std::size_t n = corners.size();
-        const cv::Point2f outline[] = {corners[0], corners[w - 1], corners[n - 1], corners[n - w]};
-        QPainterPath path;
-        path.moveTo(outline[0].x, outline[0].y);
-        for (int k = 1; k < 4; ++k)
-            path.lineTo(outline[k].x, outline[k].y);
-        path.closeSubpath();
-        QColor fill = colour;
-        fill.setAlpha(40);
-        painter.fillPath(path, fill);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(colour);
-        for (const cv::Point2f &c : corners)
-            painter.drawEllipse(QPointF(c.x, c.y), 2.5, 2.5);
-    };
-    for (const Pair &p : m_pairs) {
-        if (!p.outcome || !p.outcome->used || !(p.outcome->imageSize == size))
-            continue;
-        drawBoard(p.outcome->leftCorners, QColor(80, 200, 255));
-        drawBoard(p.outcome->rightCorners, QColor(255, 170, 60));
-    }
-    painter.end();
-    m_coverage->setPixmap(QPixmap::fromImage(image).scaledToWidth(kCoverageWidth, Qt::SmoothTransformation));
+    m_coverage->setPixmap(QPixmap::fromImage(picture).scaledToWidth(kCoverageWidth, Qt::SmoothTransformation));
+    m_coverage->setToolTip(tr("Boards cover %1 % of the left image and %2 % of the right")
+                               .arg(100.0 * coverage.leftShare, 0, 'f', 0)
+                               .arg(100.0 * coverage.rightShare, 0, 'f', 0));
 }
 
 void CalibrationWizard::updateState()
 {
     const bool busy = isBusy();
-    m_calibrate->setEnabled(!busy && !m_pairs.empty());
-    m_chooseFolder->setEnabled(!m_calibrating);
-    m_addLive->setEnabled(m_liveSource && !m_calibrating);
+    const bool calibrating = m_session.isCalibrating();
+    m_calibrate->setEnabled(!busy && pairCount() > 0);
+    m_chooseFolder->setEnabled(!calibrating);
+    m_addLive->setEnabled(m_liveSource && !calibrating);
     m_autoCollect->setEnabled(static_cast<bool>(m_liveSource));
-    m_save->setEnabled(!busy && m_outcome.has_value());
-    if (!m_lastError.isEmpty() || m_calibrating || m_outcome)
+    m_save->setEnabled(!busy && outcome().has_value());
+    if (!m_lastError.isEmpty() || calibrating || outcome())
         return; // the status shows that
     QString text;
-    if (m_pairs.empty())
+    if (pairCount() == 0)
         text = m_liveSource ? tr("Choose a folder of chessboard pairs, or add pairs from the live source.")
                             : tr("Choose a folder of chessboard pairs.");
-    else if (m_pendingDetections > 0)
-        text = tr("Detecting corners: %1 of %2 pairs left...").arg(m_pendingDetections).arg(pairCount());
+    else if (m_session.pendingDetections() > 0)
+        text = tr("Detecting corners: %1 of %2 pairs left...").arg(m_session.pendingDetections()).arg(pairCount());
     else
         text = tr("%1 pairs, %2 accepted").arg(pairCount()).arg(acceptedCount());
     if (isAutoCollecting())
         text += tr("\nCollecting: move the board across the whole image, near and far, tilted.");
-    if (m_autoSkipped > 0)
-        text += m_autoSkipped == 1 ? tr("\n1 collected frame dropped: %1").arg(m_lastSkipReason)
-                                   : tr("\n%1 collected frames dropped; the last: %2").arg(m_autoSkipped).arg(m_lastSkipReason);
+    if (const int dropped = autoSkipped(); dropped > 0) {
+        const QString why = qs(m_session.lastDropReason());
+        text += dropped == 1 ? tr("\n1 collected frame dropped: %1").arg(why)
+                             : tr("\n%1 collected frames dropped; the last: %2").arg(dropped).arg(why);
+    }
     m_status->setText(text);
 }
 

@@ -1,21 +1,16 @@
 #pragma once
 
+#include "core/calibration/CalibrationSession.h"
 #include "core/calibration/StereoCalibration.h"
 #include "core/calibration/StereoCalibrator.h"
 
-#include <opencv2/core.hpp>
-
 #include <QDialog>
-#include <QImage>
 #include <QString>
 #include <QTimer>
 
-#include <atomic>
 #include <chrono>
 #include <functional>
-#include <memory>
 #include <optional>
-#include <vector>
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -31,7 +26,8 @@ namespace stereoavoid {
 // time, or collected automatically while the operator moves the board);
 // each is shown with its corners drawn and why it was rejected, the accepted corners are painted
 // onto one frame to show the coverage, and Calibrate runs off the GUI thread. Then the figures,
-// a rectified pair with rows drawn across, Save... and calibrationReady.
+// a rectified pair with rows drawn across, Save... and calibrationReady. The widgets drive a
+// CalibrationSession, which holds the pairs, their verdicts and the calibration.
 class CalibrationWizard : public QDialog
 {
     Q_OBJECT
@@ -45,11 +41,7 @@ public:
     };
 
     // The newest raw (unrectified) pair of the running source, and its sequence number.
-    struct LiveFrame {
-        cv::Mat left;
-        cv::Mat right;
-        long long sequence = -1;
-    };
+    using LiveFrame = LiveStereoFrame;
     using LiveSource = std::function<std::optional<LiveFrame>()>;
 
     explicit CalibrationWizard(QWidget *parent = nullptr);
@@ -63,16 +55,17 @@ public:
     void setAutoCollectInterval(std::chrono::milliseconds interval) { m_autoTimer.setInterval(interval); }
     bool isAutoCollecting() const { return m_autoTimer.isActive(); }
     // Automatically collected frames dropped: no board seen, or the same view as a kept pair.
-    int autoSkipped() const { return m_autoSkipped; }
+    int autoSkipped() const { return m_session.droppedCount(); }
     void setBoard(const ChessboardSpec &board);
     ChessboardSpec board() const;
 
-    int pairCount() const;
+    int pairCount() const { return m_session.pairCount(); }
     // Of the pairs detected so far.
-    int acceptedCount() const;
+    int acceptedCount() const { return m_session.acceptedCount(); }
     // Corners are being detected or the calibration is running.
-    bool isBusy() const { return m_pendingDetections > 0 || m_calibrating; }
-    const std::optional<CalibrationOutcome> &outcome() const { return m_outcome; }
+    bool isBusy() const { return m_session.isBusy(); }
+    const std::optional<CalibrationOutcome> &outcome() const { return m_session.outcome(); }
+    const CalibrationSession &session() const { return m_session; }
     // The last error shown (empty when the last step went well).
     const QString &lastError() const { return m_lastError; }
 
@@ -102,41 +95,27 @@ signals:
     void calibrationReady(const stereoavoid::StereoCalibration &calibration, const QString &savedPath);
 
 private:
-    struct Pair;
-    class Jobs;
-
     void buildUi();
-    void queueDetection(int index);
-    void addLiveFrame(const LiveFrame &frame, bool automatic);
     void collectTick();
-    int indexOf(quint64 id) const;
-    // An accepted pair whose left-image board lies within a few pixels of this one's; -1: none.
-    int sameViewAs(int index) const;
-    void removePair(int index);
-    void detected(quint64 id, quint64 generation, cv::Mat left, cv::Mat right, PairOutcome outcome, QImage thumbnail);
-    void calibrated(quint64 generation, std::expected<CalibrationOutcome, std::string> result, QImage preview);
     void boardChanged();
-    void invalidateOutcome();
+    // The session's news, shown.
+    void showAdded(int index);
+    void showDetecting(int index);
+    void showVerdict(int index);
+    void removeDropped(int index);
+    void showCalibration(bool succeeded);
+    void clearFigures();
     void updateCoverage();
     void updateState();
     void showError(const QString &message);
-    QString pairText(const Pair &pair) const;
+    QString pairText(const CalibrationPair &pair) const;
 
     Choosers m_choosers;
-    std::vector<Pair> m_pairs;
-    std::optional<CalibrationOutcome> m_outcome;
     QString m_lastError;
-    int m_pendingDetections = 0;
-    bool m_calibrating = false;
-    int m_liveCount = 0;
-    quint64 m_nextPairId = 0;
     LiveSource m_liveSource;
     QTimer m_autoTimer;
-    long long m_lastLiveSequence = -1;
-    int m_autoSkipped = 0;
-    QString m_lastSkipReason;
-    // Bumped whenever the pairs or the board change: results of older work are dropped.
-    std::shared_ptr<std::atomic<quint64>> m_generation;
+    // A member, not a child: destroyed, its worker stopped, before the widgets it reports to.
+    CalibrationSession m_session;
 
     QSpinBox *m_cols = nullptr;
     QSpinBox *m_rows = nullptr;
@@ -152,9 +131,6 @@ private:
     QLabel *m_status = nullptr;
     QLabel *m_figures = nullptr;
     QLabel *m_preview = nullptr;
-
-    // Last member: destroyed first, so that the worker has stopped before anything it reports to.
-    std::unique_ptr<Jobs> m_jobs;
 };
 
 } // namespace stereoavoid

@@ -1,6 +1,7 @@
 #include "ui/ColorBar.h"
 
 #include "ui/AxisTicks.h"
+#include "ui/PlotPalette.h"
 
 #include <QPainter>
 
@@ -128,7 +129,7 @@ void ColorBar::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
     const QFontMetrics metrics(font());
-    const QColor text = palette().color(QPalette::WindowText);
+    const PlotPalette colours(*this);
     const QRectF bar = barRect();
 
     const int rows = std::max(1, static_cast<int>(std::lround(bar.height() * devicePixelRatioF())));
@@ -136,25 +137,19 @@ void ColorBar::paintEvent(QPaintEvent *)
         updateGradient(rows);
     painter.drawImage(bar, m_gradient); // a 1 px wide column stretched: exact colours, no blending
 
-    QPen frame(palette().color(QPalette::Mid), 1.0);
-    frame.setCosmetic(true);
-    painter.setPen(frame);
-    painter.setBrush(Qt::NoBrush);
-    painter.drawRect(bar.adjusted(-0.5, -0.5, 0.5, 0.5));
+    colours.drawFrame(painter, bar);
 
     // Ticks at round disparities, as many as fit with a line of space between labels.
     const double lo = minDisparity();
     const double hi = maxDisparity();
     const int fit = std::max(2, static_cast<int>(bar.height() / (metrics.height() * 1.6)));
     const double step = niceStep((hi - lo) / fit);
-    QPen tickPen(text, 1.0);
-    tickPen.setCosmetic(true);
     const int x = labelX();
     // Counted in whole steps so that the labels do not drift with rounding.
     for (double i = std::ceil(lo / step); i * step <= hi + 1e-9; i += 1.0) {
         const double d = i * step;
         const double y = yOfDisparity(d);
-        painter.setPen(tickPen);
+        painter.setPen(colours.tick);
         painter.drawLine(QPointF(bar.right() + 1.0, y), QPointF(bar.right() + 5.0, y));
         const QRectF box(x, y - metrics.height() / 2.0, width() - x, metrics.height());
         painter.drawText(box, Qt::AlignLeft | Qt::AlignVCenter, tickLabel(d));
@@ -171,16 +166,15 @@ void ColorBar::paintEvent(QPaintEvent *)
         line.setCosmetic(true);
         painter.setPen(line);
         painter.drawLine(QPointF(bar.left() - 3.0, y), QPointF(bar.right() + 3.0, y));
-        painter.setPen(text);
+        painter.setPen(colours.text);
         const QRectF box(0, y - metrics.height() / 2.0, bar.left() - 4.0, metrics.height());
         painter.drawText(box, Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("T"));
     }
 
     const QRectF swatch = invalidSwatchRect();
     painter.fillRect(swatch, DisparityColorizer::invalidColor());
-    painter.setPen(frame);
-    painter.drawRect(swatch.adjusted(-0.5, -0.5, 0.5, 0.5));
-    painter.setPen(text);
+    colours.drawFrame(painter, swatch);
+    painter.setPen(colours.text);
     painter.drawText(QRectF(x, swatch.top(), width() - x, swatch.height()), Qt::AlignLeft | Qt::AlignVCenter,
                      tr("no match"));
 }

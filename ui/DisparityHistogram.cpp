@@ -1,6 +1,7 @@
 #include "ui/DisparityHistogram.h"
 
 #include "ui/AxisTicks.h"
+#include "ui/PlotPalette.h"
 
 #include <QPainter>
 
@@ -81,10 +82,7 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
     const QFontMetrics metrics(font());
-    const QColor text = palette().color(QPalette::WindowText);
-    const QColor base = palette().color(QPalette::Base);
-    QPen frame(palette().color(QPalette::Mid), 1.0);
-    frame.setCosmetic(true);
+    const PlotPalette colours(*this);
 
     long long tallest = 1; // one shared linear scale
     for (const WindowHistogram &h : m_histograms) {
@@ -94,7 +92,7 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
 
     for (int k = 0; k < kWindowCount; ++k) {
         const QRectF plot = plotRect(k);
-        painter.fillRect(plot, base);
+        painter.fillRect(plot, colours.base);
         const WindowHistogram &h = m_histograms[k];
 
         if (m_hasData && h.binWidth > 0.0) {
@@ -117,16 +115,14 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
             painter.fillRect(QRectF(x - 1.0, plot.top(), 2.0, plot.height()), thresholdColor());
         }
 
-        painter.setPen(frame);
-        painter.setBrush(Qt::NoBrush);
-        painter.drawRect(plot.adjusted(-0.5, -0.5, 0.5, 0.5));
+        colours.drawFrame(painter, plot);
 
         // Labels on a veil of the background so that bars under them do not hide them.
-        painter.setPen(text);
+        painter.setPen(colours.text);
         const QRectF labelBox(plot.left() + 3, plot.top() + 1, plot.width() - 6, metrics.height());
         const QString name = QString::fromLatin1(windowName(k).data());
         QRectF nameBounds = painter.boundingRect(labelBox, Qt::AlignLeft | Qt::AlignTop, name);
-        QColor veil = base;
+        QColor veil = colours.base;
         veil.setAlpha(170);
         painter.fillRect(nameBounds.adjusted(-2, 0, 2, 0), veil);
         painter.drawText(labelBox, Qt::AlignLeft | Qt::AlignTop, name);
@@ -146,7 +142,7 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
     }
 
     if (!m_hasData) {
-        painter.setPen(text);
+        painter.setPen(colours.text);
         painter.drawText(plotRect(CenterWindow), Qt::AlignCenter, tr("no data"));
     }
 
@@ -154,25 +150,23 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
     const QRectF last = plotRect(kWindowCount - 1);
     const double labelWidth = metrics.horizontalAdvance(QStringLiteral("000")) + 10.0;
     const double step = niceStep(m_maxDisparity / std::max(1.0, std::floor(last.width() / labelWidth)));
-    QPen tickPen(text, 1.0);
-    tickPen.setCosmetic(true);
     const QString unit = QStringLiteral("px");
     const QRectF unitBox(last.right() - metrics.horizontalAdvance(unit), last.bottom() + 4.0,
                          metrics.horizontalAdvance(unit), metrics.height());
-    painter.setPen(text);
+    painter.setPen(colours.text);
     painter.drawText(unitBox, Qt::AlignRight | Qt::AlignTop, unit);
     double previousRight = -1e9;
     for (double i = 0.0; i * step <= m_maxDisparity + 1e-9; i += 1.0) {
         const double d = i * step;
         const double x = xOfDisparity(d);
-        painter.setPen(tickPen);
+        painter.setPen(colours.tick);
         painter.drawLine(QPointF(x, last.bottom() + 1.0), QPointF(x, last.bottom() + 4.0));
         const QString label = QString::number(d, 'g', 6);
         const double w = metrics.horizontalAdvance(label);
         const QRectF box(std::max(0.0, x - w / 2.0), last.bottom() + 4.0, w, metrics.height());
         if (box.left() < previousRight + 4.0 || box.intersects(unitBox.adjusted(-4, 0, 0, 0)))
             continue;
-        painter.setPen(text);
+        painter.setPen(colours.text);
         painter.drawText(box, Qt::AlignCenter, label);
         previousRight = box.right();
     }

@@ -11,6 +11,7 @@
 #include "ui/DisparityHistogram.h"
 #include "ui/ImageConversion.h"
 #include "ui/ParameterPanel.h"
+#include "ui/StatusReadouts.h"
 #include "ui/SuggestionTimeline.h"
 #include "ui/SuggestionWidget.h"
 #include "ui/TeleopPanel.h"
@@ -29,7 +30,6 @@
 #include <QScreen>
 #include <QHBoxLayout>
 #include <QJsonDocument>
-#include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
 #include <QShortcut>
@@ -38,7 +38,6 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
-#include <cmath>
 #include <cstring>
 
 namespace stereoavoid {
@@ -75,7 +74,6 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     , m_settings(settings)
 {
     setWindowTitle(tr("StereoAvoid"));
-    m_clock.start();
     buildViews();
     buildDocks();
     buildMenusAndShortcuts();
@@ -138,7 +136,7 @@ void MainWindow::buildViews()
             m_cursor = pixel;
             m_referenceView->setCursorPosition(pixel);
             m_disparityView->setCursorPosition(pixel);
-            updateCursorReadout();
+            m_readouts->showCursor(m_shown, m_cursor, m_calibration);
         });
     }
 }
@@ -210,12 +208,7 @@ void MainWindow::buildDocks()
     sourceDock->raise();
     resizeDocks({sourceDock}, {300}, Qt::Horizontal);
 
-    m_cursorLabel = new QLabel(this);
-    m_cursorLabel->setObjectName(QStringLiteral("cursorReadout"));
-    m_metricsLabel = new QLabel(this);
-    m_metricsLabel->setObjectName(QStringLiteral("metrics"));
-    statusBar()->addPermanentWidget(m_cursorLabel);
-    statusBar()->addPermanentWidget(m_metricsLabel);
+    m_readouts = std::make_unique<StatusReadouts>(statusBar());
 }
 
 void MainWindow::buildMenusAndShortcuts()
@@ -477,10 +470,7 @@ void MainWindow::onResult(const PipelineResult &result)
     m_latest = result;
     if (!result.decisionOnly) {
         m_link.feed(result.frame, result.measurements.latencyMs); // every fresh result, drawn or not
-        const qint64 now = m_clock.elapsed();
-        m_resultTimes.push_back(now);
-        while (!m_resultTimes.empty() && m_resultTimes.front() < now - 2000)
-            m_resultTimes.pop_front();
+        m_readouts->countResult();
     }
     if (m_renderEveryResult)
         render();
@@ -516,24 +506,12 @@ void MainWindow::render()
     if (!result.decisionOnly)
         m_timeline->addSample(frame.captureTimestampUs / 1000, report.decision.decisions);
 
-    // Frame rate over the last two seconds, stage times, latency, drops.
-    const double fps = m_resultTimes.size() > 1
-        ? 1000.0 * double(m_resultTimes.size() - 1) / double(std::max<qint64>(1, m_resultTimes.back() - m_resultTimes.front()))
-        : 0.0;
-    QString stages;
-    for (const auto &[stage, ms] : report.timingsMs)
-        stages += QStringLiteral(" %1 %2").arg(qs(stage)).arg(ms, 0, 'f', 1);
-    m_metricsLabel->setText(tr("%1 fps |%2 ms | latency %3 ms | frame %4 | dropped %5")
-                                .arg(fps, 0, 'f', 1)
-                                .arg(stages)
-                                .arg(result.measurements.latencyMs, 0, 'f', 0)
-                                .arg(report.frame)
-                                .arg(result.measurements.droppedFrames + result.measurements.droppedResults));
+    m_readouts->showMetrics(result);
     if (m_teleopView && m_teleopView->isVisible())
         updateTeleopView(result, reference);
     m_shown = result;
     ++m_framesShown;
-    updateCursorReadout();
+    m_readouts->showCursor(m_shown, m_cursor, m_calibration);
     emit frameShown(result);
 }
 
@@ -569,29 +547,6 @@ void MainWindow::updateTeleopView(const PipelineResult &result, const QImage &re
     if (m_link.isStreaming())
         status += tr(" | UDP to %1").arg(qs(m_link.target()));
     m_teleopView->setStatusLine(status);
-}
-
-void MainWindow::updateCursorReadout()
-{
-    if (!m_shown || m_cursor.x() < 0) {
-        m_cursorLabel->clear();
-        return;
-    }
-    const DisparityMap &map = m_shown->frame.disparity;
-    if (m_cursor.x() >= map.width() || m_cursor.y() >= map.height()) {
-        m_cursorLabel->clear();
-        return;
-    }
-    const float d = map.pixels(m_cursor.y(), m_cursor.x());
-    QString text = tr("x %1 y %2 | ").arg(m_cursor.x()).arg(m_cursor.y());
-    if (std::isnan(d)) {
-        text += m_cursor.x() < map.blindColumns ? tr("blind column: nothing searched") : tr("no match");
-    } else {
-        text += tr("d %1 px").arg(double(d), 0, 'f', 2);
-        if (m_calibration && d > 0)
-            text += tr(" | %1 m").arg(m_calibration->depthOf(d), 0, 'f', 2);
-    }
-    m_cursorLabel->setText(text);
 }
 
 void MainWindow::saveSnapshot()

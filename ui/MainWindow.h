@@ -5,14 +5,12 @@
 #include "core/teleop/SuggestionLink.h"
 #include "ui/SourcePanel.h"
 
-#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
 
-#include <deque>
+#include <memory>
 #include <optional>
 
-class QLabel;
 class QSplitter;
 
 namespace stereoavoid {
@@ -21,6 +19,7 @@ class CalibrationWizard;
 class ColorBar;
 class DisparityHistogram;
 class ParameterPanel;
+class StatusReadouts;
 class SuggestionTimeline;
 class SuggestionWidget;
 class TeleopPanel;
@@ -93,7 +92,6 @@ private:
     void useCalibration(std::optional<StereoCalibration> calibration, const QString &origin);
     void onResult(const PipelineResult &result);
     void render();
-    void updateCursorReadout();
     void updateTeleopView(const PipelineResult &result, const QImage &reference);
 
     Pipeline &m_pipeline;
@@ -115,8 +113,7 @@ private:
     SourcePanel *m_sourcePanel = nullptr;
     TeleopPanel *m_teleopPanel = nullptr;
     TeleopView *m_teleopView = nullptr;
-    QLabel *m_cursorLabel = nullptr;
-    QLabel *m_metricsLabel = nullptr;
+    std::unique_ptr<StatusReadouts> m_readouts;
     QAction *m_tintAction = nullptr;
     QAction *m_stackAction = nullptr;
     bool m_layoutChosen = false; // the operator chose side by side or stacked; else it follows the shape
@@ -125,8 +122,6 @@ private:
     std::optional<PipelineResult> m_shown;  // what is on screen
     QTimer m_displayTick;                   // coalesces redraws
     QPoint m_cursor{-1, -1};
-    std::deque<qint64> m_resultTimes; // for the frame rate
-    QElapsedTimer m_clock;
     long long m_framesShown = 0;
     bool m_renderEveryResult = false;
 };

@@ -1,6 +1,7 @@
 #include "ui/SuggestionTimeline.h"
 
 #include "ui/AxisTicks.h"
+#include "ui/PlotPalette.h"
 
 #include "ui/DirectionStyle.h"
 
@@ -126,10 +127,7 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
     const QFontMetrics metrics(font());
-    const QColor text = palette().color(QPalette::WindowText);
-    const QColor base = palette().color(QPalette::Base);
-    QPen frame(palette().color(QPalette::Mid), 1.0);
-    frame.setCosmetic(true);
+    const PlotPalette colours(*this);
 
     const qint64 now = m_samples.empty() ? 0 : m_samples.back().timestampMs;
     const qint64 start = now - m_span.count();
@@ -149,11 +147,11 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
             painter.drawRect(row.adjusted(1.0, 1.0, -1.0, -1.0));
         }
         painter.setFont(selected ? boldFont(font()) : font());
-        painter.setPen(text);
+        painter.setPen(colours.text);
         painter.drawText(QRectF(row.left() + 6.0, row.top(), strip.left() - row.left() - 6.0, row.height()),
                          Qt::AlignLeft | Qt::AlignVCenter, QString::fromLatin1(toString(method).data()));
 
-        painter.fillRect(strip, base); // no data
+        painter.fillRect(strip, colours.base); // no data
         painter.setClipRect(strip);
 
         // Runs of one direction, split where the source fell silent for longer than a frame may.
@@ -182,7 +180,7 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
             // A change of direction starts after a thin gap, so that left after right (one
             // colour) and rapid alternation both show.
             if (followsAnotherRun && runStart > start)
-                painter.fillRect(QRectF(std::round(x0), strip.top(), 1.0, strip.height()), base);
+                painter.fillRect(QRectF(std::round(x0), strip.top(), 1.0, strip.height()), colours.base);
             const QString symbol = directionSymbol(direction);
             if (segment.width() >= symbolMetrics.horizontalAdvance(symbol) + 8.0) {
                 painter.setFont(symbolFont);
@@ -191,9 +189,7 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
             }
         }
         painter.setClipping(false);
-        painter.setPen(frame);
-        painter.setBrush(Qt::NoBrush);
-        painter.drawRect(strip.adjusted(-0.5, -0.5, 0.5, 0.5));
+        colours.drawFrame(painter, strip);
     }
 
     // Time axis: "now" at the right, whole seconds back from it; labels that would collide are
@@ -202,11 +198,9 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
     const QRectF lastRow = rowRect(DecisionMethod::Multi);
     const QRectF strip = stripRect(DecisionMethod::Multi);
     const double axisTop = lastRow.bottom() + 3.0;
-    QPen tickPen(text, 1.0);
-    tickPen.setCosmetic(true);
     const QString nowLabel = tr("now");
     const double nowWidth = metrics.horizontalAdvance(nowLabel);
-    painter.setPen(text);
+    painter.setPen(colours.text);
     painter.drawText(QRectF(strip.right() - nowWidth, axisTop + 3.0, nowWidth, metrics.height()),
                      Qt::AlignRight | Qt::AlignTop, nowLabel);
     double leftmostLabel = strip.right() - nowWidth;
@@ -216,14 +210,14 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
     for (double k = 1.0; k * stepSeconds <= spanSeconds + 1e-9; k += 1.0) {
         const double seconds = k * stepSeconds;
         const double x = strip.right() - seconds / spanSeconds * strip.width();
-        painter.setPen(tickPen);
+        painter.setPen(colours.tick);
         painter.drawLine(QPointF(x, axisTop), QPointF(x, axisTop + 3.0));
         const QString label = QStringLiteral("-%1 s").arg(QString::number(seconds, 'g', 4));
         const double w = metrics.horizontalAdvance(label);
         const QRectF box(std::max(0.0, x - w / 2.0), axisTop + 3.0, w, metrics.height());
         if (box.right() + 4.0 > leftmostLabel)
             continue;
-        painter.setPen(text);
+        painter.setPen(colours.text);
         painter.drawText(box, Qt::AlignCenter, label);
         leftmostLabel = box.left();
     }

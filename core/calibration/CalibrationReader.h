@@ -19,12 +19,8 @@ namespace stereoavoid {
 //    content (or a .cal name): raw frames of the sensor's size are rectified with its B-spline
 //    warps (StereoCalibration::warp), and its focal length, centre and baseline give the
 //    rectified geometry (depth and T in metres).
-// Errors name the file and what is missing or wrong.
+// Errors name the file and what is missing or wrong. writeCalibration (CalibrationWriter.h)
+// writes what this reads back.
 std::expected<StereoCalibration, std::string> readCalibration(const std::string &path);
-
-// Writes OpenCV FileStorage YAML (M1 D1 M2 D2 R T R1 R2 P1 P2 Q, image_width, image_height)
-// that readCalibration reads back; XML for a .xml name. A calibration with a warp is written as
-// the text it was read from (a Triclops .cal), the only format that holds the warp.
-std::expected<void, std::string> writeCalibration(const StereoCalibration &calibration, const std::string &path);
 
 } // namespace stereoavoid

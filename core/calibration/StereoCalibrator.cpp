@@ -1,5 +1,7 @@
 #include "core/calibration/StereoCalibrator.h"
 
+#include "core/base/GreyImage.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,13 +27,8 @@ std::string number(double value, int decimals)
 
 cv::Mat grey(const cv::Mat &image)
 {
-    cv::Mat out;
-    if (image.channels() == 3)
-        cv::cvtColor(image, out, cv::COLOR_BGR2GRAY);
-    else if (image.channels() == 4)
-        cv::cvtColor(image, out, cv::COLOR_BGRA2GRAY);
-    else
-        out = image;
+    cv::Mat scratch;
+    cv::Mat out = asGrey(image, scratch);
     if (out.depth() != CV_8U) {
         // 16-bit frames: scale the range into 8 bits, which is all the detector needs.
         double low = 0.0, high = 0.0;

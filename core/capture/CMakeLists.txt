@@ -4,6 +4,7 @@ stereoavoid_add_module(capture
     SOURCES
         FrameSource.h FrameSource.cpp
         PacedClock.h PacedClock.cpp
+        PairListSource.h PairListSource.cpp
         ImageSequenceSource.h ImageSequenceSource.cpp
         SideBySideVideoSource.h SideBySideVideoSource.cpp
         SessionRecorder.h SessionRecorder.cpp
@@ -12,6 +13,9 @@ stereoavoid_add_module(capture
         dc1394/Dc1394Bus.h
         dc1394/LibDc1394Bus.h dc1394/LibDc1394Bus.cpp
         dc1394/BumblebeeImage.h dc1394/BumblebeeImage.cpp
+        dc1394/Dc1394Log.h
+        dc1394/Bumblebee2Registers.h dc1394/Bumblebee2Registers.cpp
+        dc1394/Bumblebee2FactoryCalibration.h dc1394/Bumblebee2FactoryCalibration.cpp
         dc1394/Bumblebee2Camera.h dc1394/Bumblebee2Camera.cpp
     DEPENDS base disparity decision calibration stereo settings io
     PUBLIC Qt6::Core opencv_core

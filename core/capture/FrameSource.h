@@ -55,8 +55,6 @@ public:
     void close();
 
     virtual std::string description() const = 0;
-    // A source that is paced (a video, a folder at a playback rate) says how long one frame lasts.
-    virtual std::chrono::microseconds framePeriod() const { return std::chrono::microseconds(0); }
     // A live device (a camera) runs at its own pace and cannot wait; files and recordings can.
     virtual bool isLive() const { return false; }
     // A calibration that comes with the frames (the bundled sample, a recording), if any.

@@ -1,7 +1,6 @@
 #pragma once
 
-#include "core/capture/FrameSource.h"
-#include "core/capture/PacedClock.h"
+#include "core/capture/PairListSource.h"
 #include "core/io/StereoPairListing.h"
 
 #include <vector>
@@ -9,7 +8,7 @@
 namespace stereoavoid {
 
 // Stereo pairs from image files: one pair, a folder of pairs, the bundled sample.
-class ImageSequenceSource : public FrameSource
+class ImageSequenceSource : public PairListSource
 {
 public:
     struct Options {
@@ -29,21 +28,14 @@ public:
                                                                                        Options options);
 
     std::string description() const override { return m_description; }
-    std::chrono::microseconds framePeriod() const override { return m_clock.period(); }
-    std::string calibrationFile() const override { return m_options.calibrationFile; }
-    std::size_t size() const { return m_pairs.size(); }
+    std::string calibrationFile() const override { return m_calibrationFile; }
 
 protected:
     std::expected<void, std::string> openDevice() override;
-    std::expected<CapturedPair, GrabError> grabFrame(std::chrono::milliseconds timeout) override;
-    void closeDevice() override;
 
 private:
-    std::vector<StereoPairFiles> m_pairs;
     std::string m_description;
-    Options m_options;
-    std::size_t m_next = 0;
-    PacedClock m_clock;
+    std::string m_calibrationFile;
 };
 
 } // namespace stereoavoid

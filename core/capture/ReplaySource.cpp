@@ -1,6 +1,5 @@
 #include "core/capture/ReplaySource.h"
 
-#include "core/io/ImagePairReader.h"
 #include "core/settings/SettingsJson.h"
 
 #include <QDir>
@@ -26,12 +25,13 @@ std::expected<std::unique_ptr<ReplaySource>, std::string> ReplaySource::fromFold
 
     std::unique_ptr<ReplaySource> source(new ReplaySource);
     source->m_folder = folder;
-    source->m_options = options;
+    source->m_recordedPace = options.framesPerSecond < 0.0;
     if (session.contains("calibration"))
         source->m_calibrationFile = dir.filePath(session.value("calibration").toString()).toStdString();
     if (auto settings = settingsFromJson(session.value("settings").toObject()))
         source->m_settings = *settings;
 
+    std::vector<Pair> frames;
     QFile framesFile(dir.filePath(QStringLiteral("frames.jsonl")));
     if (framesFile.open(QIODevice::ReadOnly)) {
         while (!framesFile.atEnd()) {
@@ -39,58 +39,31 @@ std::expected<std::unique_ptr<ReplaySource>, std::string> ReplaySource::fromFold
             if (!line.endsWith('\n'))
                 break; // the last line of a recording that was killed while writing it
             const QJsonObject o = QJsonDocument::fromJson(line).object();
-            Frame frame{dir.filePath(o.value("left").toString()).toStdString(),
-                        dir.filePath(o.value("right").toString()).toStdString(), o.value("origin").toString().toStdString(),
-                        static_cast<std::int64_t>(o.value("timestamp_us").toInteger())};
+            Pair frame{dir.filePath(o.value("left").toString()).toStdString(),
+                       dir.filePath(o.value("right").toString()).toStdString(), o.value("origin").toString().toStdString(),
+                       static_cast<std::int64_t>(o.value("timestamp_us").toInteger())};
             if (o.isEmpty() || !QFile::exists(QString::fromStdString(frame.left)) || !QFile::exists(QString::fromStdString(frame.right)))
                 continue;
-            source->m_frames.push_back(std::move(frame));
+            if (frame.origin.empty())
+                frame.origin = frame.left;
+            frames.push_back(std::move(frame));
         }
     }
-    if (source->m_frames.empty())
+    if (frames.empty())
         return std::unexpected(folder + ": the recording holds no complete frame");
-    if (options.framesPerSecond > 0.0)
-        source->m_clock.setPeriod(std::chrono::microseconds(static_cast<long long>(1e6 / options.framesPerSecond)));
+    source->setPairs(std::move(frames), options.loop, options.framesPerSecond);
     return source;
 }
 
-std::expected<void, std::string> ReplaySource::openDevice()
+std::chrono::microseconds ReplaySource::gapBefore(std::size_t index) const
 {
-    m_next = 0;
-    m_clock.restart();
-    reportStatus(SourceState::Streaming);
-    return {};
+    if (!m_recordedPace)
+        return PairListSource::gapBefore(index);
+    // The recorded pace: wait as long as the camera did between these two frames.
+    if (index == 0)
+        return std::chrono::microseconds(0);
+    return std::chrono::microseconds(
+        std::clamp<std::int64_t>(pairs()[index].timestampUs - pairs()[index - 1].timestampUs, 0, 5'000'000));
 }
-
-std::expected<CapturedPair, GrabError> ReplaySource::grabFrame(std::chrono::milliseconds)
-{
-    if (m_next >= m_frames.size()) {
-        if (!m_options.loop)
-            return std::unexpected(GrabError{GrabError::Kind::EndOfStream, description() + ": end of the recording"});
-        m_next = 0;
-    }
-    std::chrono::microseconds gap = m_clock.period();
-    if (m_options.framesPerSecond < 0.0) {
-        // The recorded pace: wait as long as the camera did between these two frames.
-        gap = std::chrono::microseconds(
-            m_next == 0 ? 0
-                        : std::clamp<std::int64_t>(m_frames[m_next].timestampUs - m_frames[m_next - 1].timestampUs, 0,
-                                                   5'000'000));
-    }
-    if (!m_clock.waitAfter(gap))
-        return std::unexpected(GrabError{GrabError::Kind::EndOfStream, description() + ": closed"});
-
-    const Frame &frame = m_frames[m_next++];
-    auto pair = readImagePair(frame.left, frame.right);
-    if (!pair)
-        return std::unexpected(GrabError{GrabError::Kind::Failed, pair.error()});
-    CapturedPair captured;
-    captured.left = std::move(pair->left);
-    captured.right = std::move(pair->right);
-    captured.origin = frame.origin.empty() ? frame.left : frame.origin;
-    return captured;
-}
-
-void ReplaySource::closeDevice() { m_clock.cancel(); }
 
 } // namespace stereoavoid

@@ -1,14 +1,14 @@
 #include "core/capture/SessionRecorder.h"
 
-#include "core/calibration/CalibrationReader.h"
+#include "core/calibration/CalibrationWriter.h"
 #include "core/settings/SettingsJson.h"
+#include "core/base/FileWrite.h"
 #include "core/base/Version.h"
 
 #include <QDateTime>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -18,11 +18,11 @@ namespace stereoavoid {
 
 namespace {
 
-std::expected<void, std::string> writeWhole(const QString &path, const QByteArray &bytes)
+// Recordings are large: when a write fails, a full disk is the likely reason.
+std::expected<void, std::string> writeWhole(const QString &path, QByteArrayView bytes)
 {
-    QSaveFile file(path); // writes to a temporary file, renamed into place on commit
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        return std::unexpected(path.toStdString() + ": cannot be written (" + file.errorString().toStdString()
+    if (auto written = writeWholeFile(path, bytes); !written)
+        return std::unexpected(path.toStdString() + ": cannot be written (" + written.error().reason
                                + "; is the disk full?)");
     return {};
 }
@@ -32,7 +32,7 @@ std::expected<void, std::string> writePng(const QString &path, const cv::Mat &im
     std::vector<uchar> bytes;
     if (!cv::imencode(".png", image, bytes))
         return std::unexpected(path.toStdString() + ": cannot encode the image as PNG");
-    return writeWhole(path, QByteArray(reinterpret_cast<const char *>(bytes.data()), static_cast<qsizetype>(bytes.size())));
+    return writeWhole(path, QByteArrayView(bytes.data(), static_cast<qsizetype>(bytes.size())));
 }
 
 } // namespace

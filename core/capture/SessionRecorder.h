@@ -31,7 +31,6 @@ public:
 
     bool isRecording() const { return m_frames.isOpen(); }
     long long framesRecorded() const { return m_count; }
-    QString folder() const { return m_folder; }
 
 private:
     QString m_folder;

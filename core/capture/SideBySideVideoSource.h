@@ -23,7 +23,6 @@ public:
     static std::unique_ptr<SideBySideVideoSource> v4l2Camera(int index);
 
     std::string description() const override { return m_description; }
-    std::chrono::microseconds framePeriod() const override { return m_clock.period(); }
     bool isLive() const override { return m_path.empty(); }
 
 protected:

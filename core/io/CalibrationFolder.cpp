@@ -54,4 +54,16 @@ std::expected<CalibrationOutcome, std::string> calibrateFolder(const std::string
     return outcome;
 }
 
+std::expected<int, std::string> addFolderPairs(CalibrationSession &session, const std::string &folder)
+{
+    const auto files = listStereoPairs(folder);
+    if (!files)
+        return std::unexpected(files.error());
+    if (files->empty())
+        return std::unexpected(folder + ": no stereo pairs (NAME_left/NAME_right, leftNN/rightNN, left/ + right/)");
+    for (const StereoPairFiles &f : *files)
+        session.addFiles(f.name, f.left, f.right, readImage);
+    return static_cast<int>(files->size());
+}
+
 } // namespace stereoavoid

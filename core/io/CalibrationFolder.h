@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/calibration/CalibrationSession.h"
 #include "core/calibration/StereoCalibrator.h"
 #include "core/io/StereoPairListing.h"
 
@@ -16,5 +17,9 @@ std::expected<CalibrationOutcome, std::string> calibrateStereo(const std::vector
                                                                const ChessboardSpec &board);
 // The same on the pairs of a folder (listStereoPairs' layouts).
 std::expected<CalibrationOutcome, std::string> calibrateFolder(const std::string &folder, const ChessboardSpec &board);
+
+// Adds a folder's pairs (listStereoPairs' layouts) to a session, which reads them with readImage
+// on its worker; the number added, or why none was (no pairs, a partner missing).
+std::expected<int, std::string> addFolderPairs(CalibrationSession &session, const std::string &folder);
 
 } // namespace stereoavoid

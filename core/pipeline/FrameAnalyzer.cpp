@@ -1,5 +1,6 @@
 #include "core/pipeline/FrameAnalyzer.h"
 
+#include "core/base/Stopwatch.h"
 #include "core/decision/Decision.h"
 
 #include <chrono>
@@ -7,11 +8,6 @@
 namespace stereoavoid {
 
 namespace {
-
-double millisecondsSince(std::chrono::steady_clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 void setTiming(FrameReport &report, const std::string &stage, double ms)
 {

@@ -1,5 +1,7 @@
 #include "core/pipeline/Pipeline.h"
 
+#include "core/base/Stopwatch.h"
+
 #include <QLoggingCategory>
 #include <QMetaObject>
 
@@ -11,13 +13,6 @@ Q_LOGGING_CATEGORY(lcPipeline, "stereoavoid.pipeline", QtInfoMsg)
 namespace stereoavoid {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 double millisecondsSinceEpochUs(std::int64_t timestampUs)
 {
@@ -186,7 +181,7 @@ void Pipeline::captureLoop(std::stop_token stop)
             if (stop.stop_requested())
                 break;
         }
-        const auto start = Clock::now();
+        const auto start = std::chrono::steady_clock::now();
         auto pair = source->grab(kGrabTimeout);
         const double grabMs = millisecondsSince(start);
         if (!pair) {

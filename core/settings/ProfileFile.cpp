@@ -1,5 +1,6 @@
 #include "core/settings/ProfileFile.h"
 
+#include "core/base/FileWrite.h"
 #include "core/settings/SettingsJson.h"
 
 #include <QDir>
@@ -8,7 +9,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 #include <utility>
@@ -64,12 +64,8 @@ std::expected<void, std::string> saveProfile(const QString &path, const Settings
         return std::unexpected(prefixed(path, "not saved: " + check.error()));
     json.insert(QStringLiteral("name"), name);
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return std::unexpected(prefixed(path, "cannot be written: " + file.errorString().toStdString()));
-    const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        return std::unexpected(prefixed(path, "cannot be written: " + file.errorString().toStdString()));
+    if (auto written = writeWholeFile(path, QJsonDocument(json).toJson(QJsonDocument::Indented)); !written)
+        return std::unexpected(prefixed(path, "cannot be written: " + written.error().reason));
     return {};
 }
 

@@ -1,5 +1,7 @@
 #include "core/stereo/Rectifier.h"
 
+#include "core/base/SizeText.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
@@ -7,8 +9,6 @@
 namespace stereoavoid {
 
 namespace {
-
-std::string sizeText(const cv::Mat &m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
 cv::Mat toCv(const auto &eigen)
 {
@@ -47,7 +47,7 @@ std::expected<void, std::string> Rectifier::rectify(const cv::Mat &rawLeft, cons
                                                     cv::Mat &right)
 {
     if (rawLeft.size() != rawRight.size())
-        return std::unexpected("left is " + sizeText(rawLeft) + " and right is " + sizeText(rawRight)
+        return std::unexpected("left is " + sizeText(rawLeft.size()) + " and right is " + sizeText(rawRight.size())
                                + "; a stereo pair has one size");
     if (!m_calibration) {
         left = rawLeft;

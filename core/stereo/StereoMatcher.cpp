@@ -1,8 +1,7 @@
 #include "core/stereo/StereoMatcher.h"
 
+#include "core/base/GreyImage.h"
 #include "core/stereo/StereoPairCheck.h"
-
-#include <opencv2/imgproc.hpp>
 
 #include <limits>
 
@@ -20,15 +19,6 @@ int toOpenCv(SemiGlobalMode mode)
     }
     return cv::StereoSGBM::MODE_SGBM;
 }
-
-const cv::Mat &asGrey(const cv::Mat &image, cv::Mat &scratch)
-{
-    if (image.channels() == 1)
-        return image;
-    cv::cvtColor(image, scratch, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-    return scratch;
-}
-
 
 // OpenCV's fixed point (1/16 px, below min disparity = unmatched) to pixels with NaN. A plain
 // vectorised loop: a fraction of a millisecond at 640x480, beside the matcher's own cost.

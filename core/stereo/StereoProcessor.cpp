@@ -1,19 +1,12 @@
 #include "core/stereo/StereoProcessor.h"
 
+#include "core/base/Stopwatch.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
 
 namespace stereoavoid {
-
-namespace {
-
-double millisecondsSince(std::chrono::steady_clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-} // namespace
 
 std::expected<StereoFrame, std::string> StereoProcessor::process(const cv::Mat &rawLeft, const cv::Mat &rawRight)
 {

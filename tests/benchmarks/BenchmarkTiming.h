@@ -1,6 +1,8 @@
 #pragma once
 
-// Wall-clock timing for the benchmarks: milliseconds since a start, and the median of samples.
+// Wall-clock timing for the benchmarks: milliseconds since a start (core/base), and the median of samples.
+#include "core/base/Stopwatch.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -9,11 +11,6 @@
 namespace stereoavoid {
 
 using Clock = std::chrono::steady_clock;
-
-inline double ms(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 inline double median(std::vector<double> v)
 {

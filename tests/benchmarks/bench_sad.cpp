@@ -90,16 +90,16 @@ void speed(const std::vector<ImagePair> &scenes)
             const ImagePair &f = frames[static_cast<std::size_t>(i) % frames.size()];
             auto start = Clock::now();
             bm->compute(f.left, f.right, out);
-            tBm.push_back(ms(start));
+            tBm.push_back(millisecondsSince(start));
             start = Clock::now();
             (void)sad.compute(f.left, f.right);
-            tSad.push_back(ms(start));
+            tSad.push_back(millisecondsSince(start));
         }
         sad.setUseSimd(false);
         for (int i = 0; i < 5; ++i) {
             const auto start = Clock::now();
             (void)sad.compute(frames[static_cast<std::size_t>(i)].left, frames[static_cast<std::size_t>(i)].right);
-            tScalar.push_back(ms(start));
+            tScalar.push_back(millisecondsSince(start));
         }
         const double a = median(tBm), b = median(tSad), c = median(tScalar);
         std::printf("%4dx%-5d %10.2f %10.2f %8.2fx %12.2f %8.2fx\n", size.width, size.height, a, b, a / b, c, c / b);

@@ -73,13 +73,13 @@ void speed(const std::string &root)
             const ImagePair &f = sized[static_cast<std::size_t>(i) % sized.size()];
             auto start = Clock::now();
             auto frame = processor.process(f.left, f.right);
-            module.push_back(ms(start));
+            module.push_back(millisecondsSince(start));
             rectify.push_back(frame->rectifyMs);
             match.push_back(frame->matchMs);
             const cv::Mat l = frame->rectifiedLeft.clone(), r = frame->rectifiedRight.clone();
             start = Clock::now();
             bm->compute(l, r, out);
-            bare.push_back(ms(start));
+            bare.push_back(millisecondsSince(start));
         }
         const double total = median(module), reference = median(bare);
         std::printf("%4dx%-5d %9.2f %9.2f %9.2f %12.2f %8.1f%%\n", size.width, size.height, median(rectify),

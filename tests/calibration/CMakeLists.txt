@@ -2,3 +2,4 @@ stereoavoid_add_test(tst_stereocalibration SOURCES tst_stereocalibration.cpp LIB
 stereoavoid_add_test(tst_calibrationreader SOURCES tst_calibrationreader.cpp LIBRARIES StereoAvoid::Calibration)
 stereoavoid_add_test(tst_triclopscalibration SOURCES tst_triclopscalibration.cpp LIBRARIES StereoAvoid::Settings)
 stereoavoid_add_test(tst_stereocalibrator SOURCES tst_stereocalibrator.cpp LIBRARIES StereoAvoid::Io)
+stereoavoid_add_test(tst_calibrationsession SOURCES tst_calibrationsession.cpp LIBRARIES StereoAvoid::Io)

@@ -1,6 +1,7 @@
 // Reading stereo calibrations (BoofCV, OpenCV stereo_calib, ROS camera_info pairs, Point Grey's
 // Triclops .cal), writing them, and the messages for files that are missing, empty or wrong.
 #include "core/calibration/CalibrationReader.h"
+#include "core/calibration/CalibrationWriter.h"
 #include "core/calibration/StereoCalibration.h"
 
 #include <QDir>

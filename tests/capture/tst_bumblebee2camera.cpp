@@ -7,6 +7,7 @@
 #include "core/capture/dc1394/Dc1394Bus.h"
 
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -805,7 +806,7 @@ private slots:
         QVERIFY(camera.open());
         QCOMPARE(camera.factoryCalibration(), std::string(kCalibration));
         const std::string expectedPath = options.calibrationFolder + "/bumblebee2-00b09d0100a1b2c3.cal";
-        QCOMPARE(camera.factoryCalibrationPath(), expectedPath);
+        QCOMPARE(camera.calibrationFile(), expectedPath);
         std::ifstream in(expectedPath, std::ios::binary);
         QVERIFY(in.good());
         std::stringstream saved;
@@ -833,7 +834,6 @@ private slots:
         QCOMPARE(camera.factoryCalibration(), text);
         const std::string calibrationFile = camera.calibrationFile();
         QVERIFY(!calibrationFile.empty());
-        QCOMPARE(calibrationFile, camera.factoryCalibrationPath());
         const FrameSource &source = camera; // what the app asks after opening the source
         QCOMPARE(source.calibrationFile(), calibrationFile);
 
@@ -862,6 +862,28 @@ private slots:
         QCOMPARE(saved.readAll(), QByteArray(kCalibration));
     }
 
+    // A folder that cannot be made (a file is in the way): the text is read, nothing is offered
+    // for rectification, and capture goes on.
+    void factoryCalibrationNotSaved()
+    {
+        QTemporaryDir folder;
+        QVERIFY(folder.isValid());
+        QFile blocker(folder.filePath("blocker"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        auto bus = bumblebeeBus();
+        Bumblebee2Options options = optionsFor(bus);
+        options.calibrationFolder = (folder.path() + "/blocker/cal").toStdString();
+        Bumblebee2Camera camera(options);
+        QTest::ignoreMessage(QtWarningMsg, QRegularExpression("could not save the factory calibration to .*/blocker/cal/"
+                                                              "bumblebee2-00b09d0100a1b2c3\\.cal$"));
+        QVERIFY(camera.open());
+        QCOMPARE(camera.factoryCalibration(), std::string(kCalibration));
+        QVERIFY(camera.calibrationFile().empty());
+        bus->push(stereoFrame(3));
+        QVERIFY(camera.grab(1s));
+    }
+
     void noFactoryCalibration()
     {
         auto bus = bumblebeeBus();
@@ -872,14 +894,12 @@ private slots:
         Bumblebee2Camera camera(options);
         QVERIFY(camera.open()); // capture does not depend on it
         QVERIFY(camera.factoryCalibration().empty());
-        QVERIFY(camera.factoryCalibrationPath().empty());
         QVERIFY(camera.calibrationFile().empty()); // frames are taken as they come
     }
 
     // This machine has no FireWire hardware: the real bus must say so, not crash.
     void realBusWithoutCamera()
     {
-        QVERIFY(Bumblebee2Camera::available());
         Bumblebee2Camera camera;
         const auto opened = camera.open();
         if (opened)

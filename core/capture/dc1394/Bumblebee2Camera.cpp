@@ -1,23 +1,19 @@
 #include "core/capture/dc1394/Bumblebee2Camera.h"
 
+#include "core/capture/dc1394/Bumblebee2FactoryCalibration.h"
+#include "core/capture/dc1394/Bumblebee2Registers.h"
 #include "core/capture/dc1394/BumblebeeImage.h"
 #include "core/capture/dc1394/Dc1394Bus.h"
+#include "core/capture/dc1394/Dc1394Log.h"
 #include "core/capture/dc1394/LibDc1394Bus.h"
-
-#include <QDir>
-#include <QLoggingCategory>
-#include <QStandardPaths>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
-#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <vector>
 
 #include <poll.h>
@@ -26,27 +22,11 @@
 
 namespace stereoavoid {
 
-namespace {
-
 Q_LOGGING_CATEGORY(lcDc1394, "stereoavoid.capture.dc1394", QtInfoMsg)
 
-using Clock = std::chrono::steady_clock;
+namespace {
 
-// Point Grey registers, offsets from the IIDC command register base (PGR Digital Camera
-// Register Reference).
-constexpr std::uint64_t kPanRegister = 0x884;             // IIDC PAN: selects the stereo pair/order
-constexpr std::uint64_t kImageDataFormatRegister = 0x1048; // PGR IMAGE_DATA_FORMAT: 16-bit byte order
-constexpr std::uint64_t kConfigLengthRegister = 0x1FFC;    // length of the stored Triclops .cal
-constexpr std::uint64_t kConfigDataRegister = 0x2000;      // the .cal text, 4 bytes a register
-constexpr std::uint32_t kPresence = 0x80000000u;           // bit 0 (IIDC numbering): the feature exists
-// IMAGE_DATA_FORMAT with bit 31 clear: Point Grey's little-endian 16-bit order, the one its own
-// stereo examples set and then read with the right camera in the first byte of each pixel.
-constexpr std::uint32_t kPgrLittleEndian = 0x80000000u;
-// PAN on, value 0: the default pair in its default order (right, left).
-constexpr std::uint32_t kPanDefaultPair = 0x82000000u;
-constexpr std::uint32_t kMaxCalibrationBytes = 1u << 20;
-// IEEE-1394 isochronous cycles per second: one packet of a stream per cycle.
-constexpr double kIsoCyclesPerSecond = 8000.0;
+using Clock = std::chrono::steady_clock;
 
 std::string noCameraMessage()
 {
@@ -82,28 +62,6 @@ std::string describeCameras(const std::vector<Dc1394CameraId> &cameras)
         text += describeCamera(id);
     }
     return text;
-}
-
-std::string hex32(std::uint32_t value)
-{
-    char text[16];
-    std::snprintf(text, sizeof text, "0x%08x", value);
-    return text;
-}
-
-// The packet size that carries one frame of `frameBytes` per 1/fps s: one packet per 125 us
-// cycle, rounded up to the camera's unit and clamped to what it allows.
-std::uint32_t packetBytesFor(std::size_t frameBytes, double fps, Dc1394PacketLimits limits)
-{
-    const std::uint32_t unit = std::max<std::uint32_t>(limits.unitBytes, 1);
-    const std::uint32_t maxBytes = std::max(limits.maxBytes / unit * unit, unit);
-    if (fps <= 0.0)
-        return maxBytes;
-    const double needed = std::ceil(double(frameBytes) * fps / kIsoCyclesPerSecond);
-    const double units = std::ceil(needed / double(unit));
-    if (units * unit >= double(maxBytes))
-        return maxBytes;
-    return std::max(static_cast<std::uint32_t>(units) * unit, unit);
 }
 
 } // namespace
@@ -271,13 +229,13 @@ public:
     std::string calibration() const
     {
         const std::lock_guard lock(m_mutex);
-        return m_calibration;
+        return m_factory ? m_factory->text : std::string();
     }
 
-    std::string calibrationPath() const
+    std::string calibrationFile() const
     {
         const std::lock_guard lock(m_mutex);
-        return m_calibrationPath;
+        return m_factory ? m_factory->file : std::string();
     }
 
     std::uint64_t guid() const
@@ -429,69 +387,21 @@ private:
         if (auto opened = m_bus->openCamera(id.guid, id.unit); !opened)
             return failed(opened.error());
         m_cameraOpen = true;
-        if (m_guid != id.guid) {
-            m_calibration.clear();
-            m_calibrationPath.clear();
-            m_calibrationRead = false;
-        }
+        if (m_guid != id.guid)
+            m_factory.reset(); // another camera: its own calibration
         m_guid = id.guid;
-        m_model = id.model;
         m_originGuid = guidText;
         m_origin = "dc1394:" + guidText;
 
-        auto tile = m_bus->readControlRegister(kPgrBayerTileMappingRegister);
-        if (!tile)
-            return failed(tile.error());
-        const std::optional<BayerPattern> pattern = bayerPatternFromRegister(*tile);
-        if (!pattern)
-            return failed("unrecognised Bayer tile register 0x1040 value " + hex32(*tile));
-        Dc1394Coding coding = Dc1394Coding::Mono16;
-        if (m_options.coding == Bumblebee2Coding::Colour) {
-            if (*pattern == BayerPattern::Mono)
-                qCInfo(lcDc1394) << "monochrome sensor (Bayer tile YYYY): capturing MONO16";
-            else
-                coding = Dc1394Coding::Raw16;
-        }
-        m_decode.pattern = coding == Dc1394Coding::Raw16 ? *pattern : BayerPattern::Mono;
-        m_decode.swapLeftRight = m_options.swapLeftRight;
+        auto format = configureBumblebee2(*m_bus, m_options);
+        if (!format)
+            return failed(format.error());
+        m_size = format->size;
+        m_decode = format->decode;
 
-        // Fix the byte order of the 16-bit pixels, and so which camera comes first, instead of
-        // trusting whatever the last program left in the camera.
-        if (auto format = m_bus->readControlRegister(kImageDataFormatRegister); format && (*format & kPresence)) {
-            if (auto written = m_bus->writeControlRegister(kImageDataFormatRegister, kPgrLittleEndian); !written)
-                return failed(written.error());
-        } else {
-            qCWarning(lcDc1394) << "camera has no IMAGE_DATA_FORMAT register: left/right order as the camera sends it";
-        }
-        if (auto pan = m_bus->readControlRegister(kPanRegister); pan && (*pan & kPresence)) {
-            if (auto written = m_bus->writeControlRegister(kPanRegister, kPanDefaultPair); !written)
-                return failed(written.error());
-        }
-
-        if (auto speed = m_bus->setIsoSpeed400(); !speed)
-            return failed(speed.error());
-        auto maxSize = m_bus->format7Mode3MaxImageSize();
-        if (!maxSize)
-            return failed(maxSize.error());
-        if (maxSize->width == 0 || maxSize->height == 0 || maxSize->width > 8192 || maxSize->height > 8192)
-            return failed("implausible Format7 mode 3 size " + std::to_string(maxSize->width) + "x" + std::to_string(maxSize->height));
-        m_size = cv::Size(static_cast<int>(maxSize->width), static_cast<int>(maxSize->height));
-        if (auto mode = m_bus->setFormat7Mode3(coding, *maxSize, 0); !mode)
-            return failed(mode.error());
-        if (m_options.frameRate > 0.0) {
-            auto limits = m_bus->format7Mode3PacketLimits();
-            if (!limits)
-                return failed(limits.error());
-            const std::uint32_t packet = packetBytesFor(frameBytesLocked(), m_options.frameRate, *limits);
-            const double reachable = kIsoCyclesPerSecond * packet / double(frameBytesLocked());
-            if (reachable + 1e-9 < m_options.frameRate)
-                qCWarning(lcDc1394) << "requested" << m_options.frameRate << "fps; ISO 400 carries at most" << reachable;
-            if (auto mode = m_bus->setFormat7Mode3(coding, *maxSize, packet); !mode)
-                return failed(mode.error());
-        }
-
-        if (!m_calibrationRead)
-            readCalibrationLocked();
+        // Once per camera: a reconnection or a reopen keeps what was read.
+        if (!m_factory)
+            m_factory = loadFactoryCalibration(*m_bus, m_originGuid, m_options.calibrationFolder);
 
         if (auto capture = m_bus->setupCapture(std::max<std::uint32_t>(m_options.dmaBuffers, 2)); !capture)
             return failed(capture.error());
@@ -501,67 +411,11 @@ private:
         m_transmitting = true;
         if (m_bus->captureFileDescriptor() < 0)
             return failed("no capture descriptor to wait on");
+        const std::string_view sensor = toString(format->sensor);
         qCInfo(lcDc1394).noquote() << "streaming" << QString::fromStdString(describeCamera(id)) << m_size.width << "x"
-                                   << m_size.height << (coding == Dc1394Coding::Raw16 ? "RAW16" : "MONO16")
-                                   << QString::fromUtf8(toString(*pattern).data(), qsizetype(toString(*pattern).size()));
+                                   << m_size.height << (format->coding == Dc1394Coding::Raw16 ? "RAW16" : "MONO16")
+                                   << QString::fromUtf8(sensor.data(), qsizetype(sensor.size()));
         return {};
-    }
-
-    // Point Grey keeps the Triclops calibration in the camera: its length at 0x1FFC, the text
-    // from 0x2000, each register holding 4 bytes most significant first. Missing calibration is
-    // not fatal: the user may bring a calibration of their own.
-    void readCalibrationLocked()
-    {
-        m_calibrationRead = true;
-        auto length = m_bus->readControlRegister(kConfigLengthRegister);
-        if (!length) {
-            qCWarning(lcDc1394).noquote() << "no factory calibration:" << QString::fromStdString(length.error());
-            return;
-        }
-        if (*length == 0 || *length > kMaxCalibrationBytes) {
-            qCWarning(lcDc1394) << "no factory calibration: stored length" << *length;
-            return;
-        }
-        std::string text;
-        text.reserve(*length + 3);
-        for (std::uint32_t offset = 0; offset < *length; offset += 4) {
-            auto word = m_bus->readControlRegister(kConfigDataRegister + offset);
-            if (!word) {
-                qCWarning(lcDc1394).noquote() << "factory calibration unreadable:" << QString::fromStdString(word.error());
-                return;
-            }
-            for (int shift = 24; shift >= 0; shift -= 8)
-                text.push_back(static_cast<char>((*word >> shift) & 0xFFu));
-        }
-        text.resize(*length);
-        if (const auto end = text.find('\0'); end != std::string::npos)
-            text.resize(end);
-        m_calibration = std::move(text);
-
-        std::error_code error;
-        const std::filesystem::path folder(m_options.calibrationFolder.empty() ? defaultCalibrationFolder()
-                                                                               : m_options.calibrationFolder);
-        std::filesystem::create_directories(folder, error);
-        const std::filesystem::path path = folder / ("bumblebee2-" + m_originGuid + ".cal");
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        out.write(m_calibration.data(), static_cast<std::streamsize>(m_calibration.size()));
-        out.close();
-        if (!out) {
-            qCWarning(lcDc1394).noquote() << "could not save the factory calibration to" << QString::fromStdString(path.string());
-            return;
-        }
-        m_calibrationPath = path.string();
-        qCInfo(lcDc1394).noquote() << "factory calibration saved to" << QString::fromStdString(m_calibrationPath);
-    }
-
-    // Saved even when nobody asked, so that calibrationFile() always offers the camera's own
-    // calibration to rectify its frames.
-    static std::string defaultCalibrationFolder()
-    {
-        const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
-        if (!cache.isEmpty())
-            return (cache + QStringLiteral("/calibration")).toStdString();
-        return (QDir::tempPath() + QStringLiteral("/stereo-avoid-calibration")).toStdString();
     }
 
     // Transmission off, capture stopped, camera freed: in that order, as libdc1394 wants.
@@ -594,7 +448,6 @@ private:
     bool m_capturing = false;
     bool m_transmitting = false;
     std::uint64_t m_guid = 0;
-    std::string m_model;
     std::string m_originGuid;
     std::string m_origin;
     cv::Size m_size;
@@ -607,9 +460,7 @@ private:
     Clock::time_point m_nextAttempt;
     std::string m_failure;
 
-    bool m_calibrationRead = false;
-    std::string m_calibration;
-    std::string m_calibrationPath;
+    std::optional<Bumblebee2FactoryCalibration> m_factory; // none until read from this camera
 
     // Used by the grabbing thread only, kept between frames.
     std::vector<std::uint8_t> m_raw;
@@ -657,14 +508,9 @@ std::string Bumblebee2Camera::factoryCalibration() const
     return m_impl->calibration();
 }
 
-std::string Bumblebee2Camera::factoryCalibrationPath() const
-{
-    return m_impl->calibrationPath();
-}
-
 std::string Bumblebee2Camera::calibrationFile() const
 {
-    return m_impl->calibrationPath();
+    return m_impl->calibrationFile();
 }
 
 std::uint64_t Bumblebee2Camera::guid() const

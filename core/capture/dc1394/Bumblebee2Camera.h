@@ -48,23 +48,19 @@ public:
     Bumblebee2Camera(const Bumblebee2Camera &) = delete;
     Bumblebee2Camera &operator=(const Bumblebee2Camera &) = delete;
 
-    // libdc1394 is a hard dependency on Debian: the driver is always built.
-    static bool available() { return true; }
     // "00b09d0100a1b2c3", "0x00b09d0100a1b2c3": the GUID part of `dc1394:GUID`.
     static std::optional<std::uint64_t> parseGuid(std::string_view text);
     static std::string formatGuid(std::uint64_t guid);
 
-    // A live camera paces itself: framePeriod() stays 0, so nobody sleeps between grabs.
     std::string description() const override;
     bool isLive() const override { return true; }
 
     // The Triclops .cal text stored in the camera, read on the first successful open; empty
     // when the camera holds none or it could not be read.
     std::string factoryCalibration() const;
-    // Where that text was saved, empty when the camera holds none or saving failed.
-    std::string factoryCalibrationPath() const;
-    // The same: the camera's own calibration comes with its frames, so that they are rectified
-    // with it unless the user names another.
+    // Where that text was saved, empty when the camera holds none or saving failed: the camera's
+    // own calibration comes with its frames, so that they are rectified with it unless the user
+    // names another.
     std::string calibrationFile() const override;
     // The opened camera's GUID, 0 before the first open.
     std::uint64_t guid() const;

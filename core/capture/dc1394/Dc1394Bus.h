@@ -47,7 +47,6 @@ struct Dc1394Frame {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::uint64_t timestampUs = 0; // when the frame reached the ring buffer (unix time, microseconds)
-    std::uint32_t framesBehind = 0;
     bool corrupt = false; // dc1394_capture_is_frame_corrupt
     void *handle = nullptr; // the bus's own frame record, handed back to enqueue()
 };

@@ -229,7 +229,6 @@ Dc1394Result<std::optional<Dc1394Frame>> LibDc1394Bus::dequeuePoll()
     out.width = frame->size[0];
     out.height = frame->size[1];
     out.timestampUs = frame->timestamp;
-    out.framesBehind = frame->frames_behind;
     out.corrupt = dc1394_capture_is_frame_corrupt(m_handles->camera, frame) == DC1394_TRUE;
     out.handle = frame;
     return std::optional<Dc1394Frame>{out};

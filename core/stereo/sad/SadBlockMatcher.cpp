@@ -1,5 +1,6 @@
 #include "core/stereo/sad/SadBlockMatcher.h"
 
+#include "core/base/GreyImage.h"
 #include "core/stereo/StereoPairCheck.h"
 
 #include "core/stereo/sad/SadBlockBand.h"
@@ -8,7 +9,6 @@
 #include "core/stereo/sad/SadBlockKernel.h"
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <climits>
@@ -30,15 +30,6 @@ namespace {
 
 int alignDown(int v, int a) { return v / a * a; }
 int alignUp(int v, int a) { return (v + a - 1) / a * a; }
-
-
-const cv::Mat &asGrey(const cv::Mat &image, cv::Mat &scratch)
-{
-    if (image.channels() == 1)
-        return image;
-    cv::cvtColor(image, scratch, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-    return scratch;
-}
 
 // OpenCV StereoBM's horizontal Sobel pre-filter: [-1 0 1] x [1 2 1], reflected rows, capped to
 // [0, 2 cap]; the first and last column, and the last row of an odd height, hold the cap.
