@@ -12,6 +12,7 @@ set(STEREOAVOID_MODULES base disparity decision calibration stereo settings io c
     CACHE INTERNAL "core's modules, lowest first")
 
 # stereoavoid_add_module(NAME SOURCES ... [DEPENDS lower modules] [PUBLIC libs] [PRIVATE libs])
+# DEPENDS names the modules that NAME's files include directly (docs/architecture.md draws them).
 # makes stereoavoid_NAME (alias StereoAvoid::Name) and refuses a dependency on a module that is
 # not below NAME.
 function(stereoavoid_add_module name)

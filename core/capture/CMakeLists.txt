@@ -17,6 +17,6 @@ stereoavoid_add_module(capture
         dc1394/Bumblebee2Registers.h dc1394/Bumblebee2Registers.cpp
         dc1394/Bumblebee2FactoryCalibration.h dc1394/Bumblebee2FactoryCalibration.cpp
         dc1394/Bumblebee2Camera.h dc1394/Bumblebee2Camera.cpp
-    DEPENDS base disparity decision calibration stereo settings io
+    DEPENDS base calibration settings io
     PUBLIC Qt6::Core opencv_core
     PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio PkgConfig::DC1394)

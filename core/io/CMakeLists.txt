@@ -8,7 +8,7 @@ stereoavoid_add_module(io
         FrameReport.h FrameReport.cpp
         ReportWriter.h ReportWriter.cpp
         BundledSample.h BundledSample.cpp
-    DEPENDS base disparity decision calibration stereo settings
+    DEPENDS base decision calibration
     PUBLIC Qt6::Core opencv_core
     PRIVATE opencv_imgcodecs opencv_imgproc)
 

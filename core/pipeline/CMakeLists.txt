@@ -4,5 +4,5 @@ stereoavoid_add_module(pipeline
         LatestSlot.h
         FrameAnalyzer.h FrameAnalyzer.cpp
         Pipeline.h Pipeline.cpp
-    DEPENDS base disparity decision calibration stereo settings io capture
+    DEPENDS base decision stereo settings io capture
     PUBLIC Qt6::Core)

@@ -5,5 +5,5 @@ stereoavoid_add_module(teleop
         SuggestionStabilizer.h SuggestionStabilizer.cpp
         SuggestionStream.h SuggestionStream.cpp
         SuggestionLink.h SuggestionLink.cpp
-    DEPENDS base disparity decision calibration stereo settings io capture pipeline
+    DEPENDS decision io pipeline
     PUBLIC Qt6::Core Qt6::Network)
