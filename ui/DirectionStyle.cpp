@@ -11,6 +11,7 @@ QColor directionColor(Direction direction)
     case Direction::Left:
     case Direction::Right: return QColor(240, 170, 30);
     case Direction::Rotate: return QColor(220, 50, 50);
+    case Direction::Stop: return QColor(150, 40, 170);
     }
     return Qt::gray;
 }
@@ -22,6 +23,7 @@ QString directionSymbol(Direction direction)
     case Direction::Left: return QStringLiteral("\u2190");
     case Direction::Right: return QStringLiteral("\u2192");
     case Direction::Rotate: return QStringLiteral("\u21BB");
+    case Direction::Stop: return QStringLiteral("\u25A0");
     }
     return {};
 }
@@ -33,6 +35,7 @@ QString directionLabel(Direction direction)
     case Direction::Left: return QStringLiteral("LEFT");
     case Direction::Right: return QStringLiteral("RIGHT");
     case Direction::Rotate: return QStringLiteral("TURN AROUND");
+    case Direction::Stop: return QStringLiteral("STOP");
     }
     return {};
 }

@@ -6,15 +6,21 @@ namespace {
 
 constexpr std::array<int, kWindowCount> kTieOrder{CenterWindow, LeftWindow, RightWindow};
 
+// The known window with the smallest key (ties in kTieOrder), or -1 when every window is unknown.
 template <typename Key>
-int argminWithTieOrder(const std::array<WindowSummary, kWindowCount> &windows, Key key)
+int argminOfKnown(const std::array<WindowSummary, kWindowCount> &windows, Key key)
 {
-    int best = kTieOrder[0];
+    int best = -1;
     for (int k : kTieOrder) {
-        if (key(windows[k]) < key(windows[best]))
+        if (!windows[k].unknown && (best < 0 || key(windows[k]) < key(windows[best])))
             best = k;
     }
     return best;
+}
+
+bool allUnknown(const std::array<WindowSummary, kWindowCount> &windows)
+{
+    return windows[LeftWindow].unknown && windows[CenterWindow].unknown && windows[RightWindow].unknown;
 }
 
 Direction directionOfWindow(int index)
@@ -40,19 +46,32 @@ Direction Decisions::of(DecisionMethod method) const
 
 Direction decideMean(const std::array<WindowSummary, kWindowCount> &windows)
 {
-    return directionOfWindow(argminWithTieOrder(windows, [](const WindowSummary &w) { return w.mean; }));
+    const int best = argminOfKnown(windows, [](const WindowSummary &w) { return w.mean; });
+    return best < 0 ? Direction::Stop : directionOfWindow(best);
 }
 
 Direction decideThreshold(const std::array<WindowSummary, kWindowCount> &windows, double rate)
 {
-    if (windows[CenterWindow].fraction < rate)
+    if (allUnknown(windows))
+        return Direction::Stop;
+    const WindowSummary &left = windows[LeftWindow], &center = windows[CenterWindow], &right = windows[RightWindow];
+    if (!center.unknown && center.fraction < rate)
         return Direction::Forward;
-    return windows[RightWindow].mean < windows[LeftWindow].mean ? Direction::Right : Direction::Left;
+    if (left.unknown && right.unknown)
+        return Direction::Rotate; // the center is blocked or unknown and no side is known
+    if (left.unknown)
+        return Direction::Right;
+    if (right.unknown)
+        return Direction::Left;
+    return right.mean < left.mean ? Direction::Right : Direction::Left;
 }
 
 Direction decideMulti(const std::array<WindowSummary, kWindowCount> &windows, double rate)
 {
-    const int best = argminWithTieOrder(windows, [](const WindowSummary &w) { return w.fraction; });
+    if (allUnknown(windows))
+        return Direction::Stop;
+    // An unknown window counts as fraction 1, which is never below r: it is never the outcome.
+    const int best = argminOfKnown(windows, [](const WindowSummary &w) { return w.fraction; });
     if (windows[best].fraction < rate)
         return directionOfWindow(best);
     return Direction::Rotate;
@@ -68,7 +87,8 @@ FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parame
     FrameDecision result;
     result.stats = stats;
     for (int k = 0; k < kWindowCount; ++k)
-        result.summaries[k] = summarize(stats.windows[k], parameters.invalid, parameters.maxDisparity);
+        result.summaries[k] = summarize(stats.windows[k], parameters.invalid, parameters.maxDisparity,
+                                        parameters.minKnown);
     result.decisions = decide(result.summaries, parameters.rate);
     result.suggestion = result.decisions.of(parameters.method);
     return result;

@@ -19,7 +19,8 @@ struct Decisions {
 };
 
 // The three methods of SPEC section 4 on window summaries, so that published numbers can be fed
-// in directly. Ties go to the center, then the left, then the right window.
+// in directly. Ties go to the center, then the left, then the right window. A window marked
+// unknown (SPEC 4a) is never an outcome; when all three are, every method says stop.
 Direction decideMean(const std::array<WindowSummary, kWindowCount> &windows);
 Direction decideThreshold(const std::array<WindowSummary, kWindowCount> &windows, double rate);
 Direction decideMulti(const std::array<WindowSummary, kWindowCount> &windows, double rate);

@@ -28,6 +28,9 @@ struct DecisionParameters {
     // Largest disparity of the search range (min disparity + number of disparities - 1):
     // the value an invalid pixel takes under InvalidPolicy::Obstacle.
     double maxDisparity = 255.0;
+    // The known-share guard (SPEC 4a): a window whose share of matched pixels is below this is
+    // unknown and never an outcome; 0 gives the paper's exact behaviour.
+    double minKnown = 0.25;
 
     bool operator==(const DecisionParameters &) const = default;
 };

@@ -6,11 +6,12 @@ namespace stereoavoid {
 
 namespace {
 
-constexpr EnumNameTable<Direction, 4> kDirections{{
+constexpr EnumNameTable<Direction, kDirectionCount> kDirections{{
     {Direction::Forward, "forward"},
     {Direction::Left, "left"},
     {Direction::Right, "right"},
     {Direction::Rotate, "rotate"},
+    {Direction::Stop, "stop"},
 }};
 
 } // namespace

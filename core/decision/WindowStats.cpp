@@ -97,8 +97,13 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
     std::array<RunTotals, kWindowCount> totals{};
     for (int y = stats.rows.top; y < stats.rows.bottom; ++y) {
         const float *row = map.pixels.ptr<float>(y);
-        for (int k = 0; k < kWindowCount; ++k)
-            accumulateRun(row + stats.windows[k].x, stats.windows[k].width, t, totals[k]);
+        for (int k = 0; k < kWindowCount; ++k) {
+            // Blind columns are invalid whatever the map holds there: nothing was searched.
+            const int begin = std::max(stats.windows[k].x, stats.blindColumns);
+            const int end = stats.windows[k].x + stats.windows[k].width;
+            if (begin < end)
+                accumulateRun(row + begin, end - begin, t, totals[k]);
+        }
     }
 
     const std::int64_t rows = std::max(0, stats.rows.count());
@@ -114,16 +119,21 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
     return stats;
 }
 
-WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDisparity)
+double knownShare(const WindowStats &w)
+{
+    return w.pixels > 0 ? static_cast<double>(w.valid) / static_cast<double>(w.pixels) : 1.0;
+}
+
+WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDisparity, double minKnown)
 {
     const auto n = static_cast<double>(w.pixels);
     const auto v = static_cast<double>(w.valid);
-    const auto a = static_cast<double>(w.above);
     WindowSummary s;
+    s.above = w.above;
     switch (policy) {
     case InvalidPolicy::Zero:
         s.mean = w.pixels > 0 ? w.sum / n : 0.0;
-        s.fraction = w.pixels > 0 ? a / n : 0.0;
+        s.fraction = w.pixels > 0 ? static_cast<double>(s.above) / n : 0.0;
         break;
     case InvalidPolicy::Exclude:
         if (w.valid == 0) {
@@ -131,14 +141,17 @@ WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDi
             s.fraction = 1.0; // nothing is known there: blocked
         } else {
             s.mean = w.sum / v;
-            s.fraction = a / v;
+            s.fraction = static_cast<double>(s.above) / v;
         }
         break;
     case InvalidPolicy::Obstacle:
+        s.above = w.above + (w.pixels - w.valid);
         s.mean = w.pixels > 0 ? (w.sum + (n - v) * maxDisparity) / n : 0.0;
-        s.fraction = w.pixels > 0 ? (a + (n - v)) / n : 0.0;
+        s.fraction = w.pixels > 0 ? static_cast<double>(s.above) / n : 0.0;
         break;
     }
+    s.known = knownShare(w);
+    s.unknown = s.known < minKnown;
     return s;
 }
 

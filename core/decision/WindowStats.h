@@ -53,10 +53,17 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
 
 // What the decision methods read of a window once the invalid policy is applied.
 struct WindowSummary {
-    double mean = 0.0;     // +infinity when nothing is known (policy exclude, V = 0)
-    double fraction = 0.0; // A / denominator of the policy
+    double mean = 0.0;       // +infinity when nothing is known (policy exclude, V = 0)
+    double fraction = 0.0;   // above / denominator of the policy
+    std::int64_t above = 0;  // A of SPEC 3 under the policy (obstacle: with the N - V invalid pixels)
+    double known = 1.0;      // q, the share of the window that the matcher matched (SPEC 4a)
+    bool unknown = false;    // q below min-known: never an outcome
 };
 
-WindowSummary summarize(const WindowStats &stats, InvalidPolicy policy, double maxDisparity);
+// q = V / N (SPEC 4a; floor pixels will leave both terms); 1 for a window without pixels.
+double knownShare(const WindowStats &stats);
+
+// Section 3's mean, fraction and A, and section 4a's known share; minKnown 0 marks nothing unknown.
+WindowSummary summarize(const WindowStats &stats, InvalidPolicy policy, double maxDisparity, double minKnown = 0.0);
 
 } // namespace stereoavoid

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -51,6 +54,61 @@ void toPixels(const cv::Mat &stored, const DisparityEncoding &encoding, cv::Mat1
     }
 }
 
+bool isPfm(std::span<const std::uint8_t> bytes)
+{
+    return bytes.size() >= 3 && bytes[0] == 'P' && (bytes[1] == 'f' || bytes[1] == 'F')
+        && std::isspace(static_cast<unsigned char>(bytes[2]));
+}
+
+// PFM values as stored (SPEC 3): OpenCV's decoder multiplies them by the header's scale, which
+// Middlebury 2014 sets to -0.003922 (1/255). Only the scale's sign is read: negative is
+// little-endian. Rows are stored bottom to top.
+std::expected<cv::Mat, std::string> decodePfm(std::span<const std::uint8_t> bytes, const std::string &name)
+{
+    std::size_t at = 2;
+    const auto token = [&]() {
+        while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at])))
+            ++at;
+        std::string text;
+        while (at < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[at])) && text.size() < 32)
+            text += static_cast<char>(bytes[at++]);
+        return text;
+    };
+    const int channels = bytes[1] == 'F' ? 3 : 1;
+    const std::string w = token(), h = token(), scaleText = token();
+    char *end = nullptr;
+    const long width = std::strtol(w.c_str(), &end, 10);
+    const bool widthOk = !w.empty() && *end == '\0';
+    const long height = std::strtol(h.c_str(), &end, 10);
+    const bool heightOk = !h.empty() && *end == '\0';
+    const double scale = std::strtod(scaleText.c_str(), &end);
+    const bool scaleOk = !scaleText.empty() && *end == '\0' && std::isfinite(scale) && scale != 0.0;
+    if (!widthOk || !heightOk || width <= 0 || height <= 0 || width > 65535 || height > 65535)
+        return std::unexpected(name + ": PFM header has no valid width and height");
+    if (!scaleOk)
+        return std::unexpected(name + ": PFM header has no valid scale (its sign gives the byte order)");
+    if (channels != 1)
+        return std::unexpected(name + ": has 3 channels; a disparity map has exactly one");
+    ++at; // the single white-space character that ends the header
+    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (at > bytes.size() || bytes.size() - at < count * 4)
+        return std::unexpected(name + ": truncated PFM (" + std::to_string(bytes.size() - std::min(at, bytes.size()))
+                               + " bytes of data, " + std::to_string(count * 4) + " needed)");
+    const bool little = scale < 0.0;
+    cv::Mat1f out(static_cast<int>(height), static_cast<int>(width));
+    const std::uint8_t *data = bytes.data() + at;
+    for (int y = 0; y < out.rows; ++y) {
+        float *row = out.ptr<float>(out.rows - 1 - y);
+        for (int x = 0; x < out.cols; ++x, data += 4) {
+            const std::uint32_t word = little
+                ? std::uint32_t(data[0]) | std::uint32_t(data[1]) << 8 | std::uint32_t(data[2]) << 16 | std::uint32_t(data[3]) << 24
+                : std::uint32_t(data[3]) | std::uint32_t(data[2]) << 8 | std::uint32_t(data[1]) << 16 | std::uint32_t(data[0]) << 24;
+            std::memcpy(&row[x], &word, sizeof(float));
+        }
+    }
+    return cv::Mat(out);
+}
+
 } // namespace
 
 std::expected<DisparityMap, std::string> decodeDisparityMap(std::span<const std::uint8_t> bytes,
@@ -65,7 +123,12 @@ std::expected<DisparityMap, std::string> decodeDisparityMap(std::span<const std:
         return failure(name, "truncated PNG (the file ends before its IEND chunk)");
 
     cv::Mat stored;
-    try {
+    if (isPfm(bytes)) {
+        auto pfm = decodePfm(bytes, name);
+        if (!pfm)
+            return std::unexpected(pfm.error());
+        stored = *pfm;
+    } else try {
         const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<std::uint8_t *>(bytes.data()));
         stored = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception &e) {

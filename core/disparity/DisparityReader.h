@@ -10,8 +10,9 @@
 
 namespace stereoavoid {
 
-// Reads an 8- or 16-bit PNG/PGM or a float PFM map (PFM rows are stored bottom to top; OpenCV's
-// reader turns them over). Errors name the file and what is wrong with it.
+// Reads an 8- or 16-bit PNG/PGM or a float PFM map. PFM values are taken as stored (the header's
+// scale gives only the byte order by its sign) and its rows, stored bottom to top, are turned over.
+// Errors name the file and what is wrong with it.
 std::expected<DisparityMap, std::string> readDisparityMap(const std::string &path,
                                                           const DisparityEncoding &encoding);
 

@@ -30,9 +30,11 @@ QJsonObject toJson(const FrameReport &report)
             {"valid", static_cast<qint64>(w.valid)},
             {"sum", w.sum},
             {"mean", finiteOrNull(s.mean)},
-            {"above", static_cast<qint64>(w.above)},
+            {"above", static_cast<qint64>(s.above)},
             {"fraction", s.fraction},
             {"blind", static_cast<qint64>(w.blind)},
+            {"known", s.known},
+            {"unknown", s.unknown},
         };
         if (report.calibration)
             window.insert("mean_depth_m", finiteOrNull(report.calibration->depthOf(s.mean)));
@@ -54,6 +56,7 @@ QJsonObject toJson(const FrameReport &report)
         {"threshold", p.threshold},
         {"rate", p.rate},
         {"invalid", text(toString(p.invalid))},
+        {"min_known", p.minKnown},
         {"band", QJsonArray{stats.rows.top, stats.rows.bottom}},
         {"windows", windows},
         {"decisions", QJsonObject{{"mean", text(toString(d.mean))},

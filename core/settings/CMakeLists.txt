@@ -8,5 +8,6 @@ stereoavoid_add_module(settings
         ProfileFile.h ProfileFile.cpp
         ParameterSweep.h ParameterSweep.cpp
         TriclopsProfile.h TriclopsProfile.cpp
+        SettingsCheck.h SettingsCheck.cpp
     DEPENDS base disparity decision calibration stereo
     PUBLIC Qt6::Core)

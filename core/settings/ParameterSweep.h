@@ -32,8 +32,8 @@ std::expected<std::vector<SweepSetting>, std::string> expandSweep(const Settings
 // How often each direction was suggested under one setting.
 struct SweepCount {
     std::string label;
-    std::array<long long, 4> counts{}; // forward, left, right, rotate
-    long long total() const { return counts[0] + counts[1] + counts[2] + counts[3]; }
+    std::array<long long, kDirectionCount> counts{}; // forward, left, right, rotate, stop
+    long long total() const { return counts[0] + counts[1] + counts[2] + counts[3] + counts[4]; }
     void add(Direction d) { ++counts[static_cast<std::size_t>(d)]; }
 };
 

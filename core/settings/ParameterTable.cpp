@@ -103,6 +103,10 @@ std::vector<ParameterSpec> makeTable()
                           "zero: count as disparity 0 (as the paper); exclude: leave out of means and rates; "
                           "obstacle: count as the largest disparity of the search range",
                           [](Settings &s) -> auto & { return s.decision.invalid; }, invalidPolicyFromString));
+    t.push_back(realRow("min-known", "Known share q", "decision", 0.0, 1.0, "",
+                        "a window where less than this share of the pixels was matched is unknown: never "
+                        "chosen, and stop when all three are (0: the paper's behaviour, every window known)",
+                        [](Settings &s) -> auto & { return s.decision.minKnown; }));
     {
         ParameterSpec p;
         p.key = "band";
@@ -131,13 +135,13 @@ std::vector<ParameterSpec> makeTable()
 
     // Stereo matching (OpenCV StereoBM / StereoSGBM, with their meanings).
     {
-        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"bm", "sgbm", "sad"},
-                                    "bm: SAD block matching (the paper's method, OpenCV StereoBM); sgbm: "
-                                    "semi-global matching (OpenCV StereoSGBM); sad: our SAD block matcher with "
-                                    "bm's parameters but no blind band (column x searches every d up to x - "
-                                    "block / 2). Choosing a matcher loads its own defaults (block 15 for bm and "
-                                    "sad; block 3, pre-filter cap 63, uniqueness 10 for sgbm); the search range "
-                                    "is kept",
+        ParameterSpec p = choiceRow("matcher", "Matcher", "stereo", {"sad", "bm", "sgbm"},
+                                    "sad (default): our SAD block matcher, StereoBM's rules without its blind "
+                                    "band (column x searches every d up to x - block / 2); bm: OpenCV StereoBM "
+                                    "(blind in the leftmost min + num columns); sgbm: semi-global matching "
+                                    "(OpenCV StereoSGBM). Choosing a matcher loads its own defaults (block 15 "
+                                    "for sad and bm; block 3, pre-filter cap 63, uniqueness 10 for sgbm); the "
+                                    "search range is kept",
                                     [](Settings &s) -> auto & { return s.matcher.kind; }, matcherKindFromString);
         p.write = [](Settings &s, const ParameterValue &v) {
             const SearchRange range = s.matcher.range;

@@ -29,10 +29,11 @@ Settings triclopsProfile(const TriclopsCalibration &calibration, const Settings 
     const auto scaled = [scale](int v) { return static_cast<int>(std::lround(v * scale)); };
 
     MatcherParameters &m = s.matcher;
-    if (m.kind != MatcherKind::BlockMatching) {
-        // Triclops correlates with the sum of absolute differences over a window: block matching.
+    if (m.kind == MatcherKind::SemiGlobal) {
+        // Triclops correlates with the sum of absolute differences over a window: block matching,
+        // ours unless OpenCV's was chosen (ours has no blind band).
         const SearchRange keepRange = m.range;
-        m = MatcherParameters::defaultsFor(MatcherKind::BlockMatching);
+        m = MatcherParameters::defaultsFor(MatcherKind::Sad);
         m.range = keepRange;
     }
     m.range.minDisparity = scaled(t.minDisparity);

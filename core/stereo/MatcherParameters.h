@@ -28,7 +28,7 @@ enum class SemiGlobalMode { Sgbm, FullDp, Sgbm3Way, Hh4 };
 // paper's T = 120 px; a 15 px block (OpenCV's stereo_match sample uses 9) scores better on
 // Middlebury and KITTI and fills more of the Bumblebee2's low-texture scenes.
 struct MatcherParameters {
-    MatcherKind kind = MatcherKind::BlockMatching;
+    MatcherKind kind = MatcherKind::Sad; // no blind band: a window is never unseen by accident
     SearchRange range;
     int blockSize = 15;
     PreFilter preFilterType = PreFilter::XSobel;

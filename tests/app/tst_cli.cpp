@@ -200,7 +200,7 @@ private slots:
         const QString disparity = m_dir.filePath(QStringLiteral("chair-disparity.png"));
         const Run r = run({"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right", kBumblebee + "chair01_right.jpg",
                            "--calibration", kBumblebee + "stereo.yaml", "--save-disparity", disparity,
-                           "--save-rectified", rectified});
+                           "--save-rectified", rectified, "--matcher", "bm"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o["width"].toInt(), 640);
@@ -225,6 +225,43 @@ private slots:
         for (int k = 0; k < 3; ++k) {
             QCOMPARE(back[k].toObject()["valid"].toInt(), windows[k].toObject()["valid"].toInt());
             QVERIFY(std::abs(back[k].toObject()["mean"].toDouble() - windows[k].toObject()["mean"].toDouble()) < 0.01);
+        }
+    }
+
+    // SPEC 4a on the bundled sample (five raw Bumblebee2 scenes): the defaults never choose a
+    // window that the camera did not see, and with StereoBM's blind left window nothing says left.
+    void defaultsNeverChooseAnUnseenWindow_data()
+    {
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<bool>("leftBlind");
+        QTest::newRow("defaults (sad)") << QStringList{} << false;
+        QTest::newRow("bm: the left window is blind") << QStringList{"--matcher", "bm"} << true;
+    }
+
+    void defaultsNeverChooseAnUnseenWindow()
+    {
+        QFETCH(QStringList, extra);
+        QFETCH(bool, leftBlind);
+        const Run r = run(QStringList{"--headless", "--source", "sample", "--frames", "5", "--fps", "0"} + extra);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 5);
+        const QStringList names{"left", "forward", "right"};
+        for (const QByteArray &line : lines) {
+            const QJsonObject o = QJsonDocument::fromJson(line).object();
+            const QJsonArray windows = o["windows"].toArray();
+            QCOMPARE(o["min_known"].toDouble(), 0.25);
+            QCOMPARE(windows[0].toObject()["unknown"].toBool(), leftBlind);
+            const QJsonObject decisions = o["decisions"].toObject();
+            for (int k = 0; k < 3; ++k) {
+                const QJsonObject w = windows[k].toObject();
+                QCOMPARE(w["unknown"].toBool(), w["known"].toDouble() < 0.25);
+                QCOMPARE(w["fraction"].toDouble(), w["above"].toDouble() / w["pixels"].toDouble()); // policy zero
+                if (!w["unknown"].toBool())
+                    continue;
+                for (const QString &method : {"mean", "threshold", "multi"})
+                    QVERIFY2(decisions[method].toString() != names[k], line.constData());
+            }
         }
     }
 
@@ -484,7 +521,7 @@ private slots:
         QTest::newRow("block too small for block matching") << QStringList{"--headless", "--block-size", "3"}
                                                             << "--block-size: 3 is too small for block matching";
         QTest::newRow("even block") << QStringList{"--headless", "--block-size", "8"} << "--block-size: 8 is not odd";
-        QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: bm, sgbm";
+        QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: sad, bm or sgbm";
         QTest::newRow("unknown source") << QStringList{"--headless", "--source", "webcam"} << "is not a source; allowed";
         QTest::newRow("zero frames") << QStringList{"--headless", "--frames", "0"} << "--frames: '0'";
         QTest::newRow("negative fps") << QStringList{"--headless", "--fps", "-2"} << "--fps: '-2' is out of range";

@@ -262,7 +262,7 @@ private slots:
         base.matcher = MatcherParameters::defaultsFor(MatcherKind::SemiGlobal);
         base.decision.threshold = 42.0;
         const Settings s = triclopsProfile(*c, base, frameWidth);
-        QVERIFY(s.matcher.kind == MatcherKind::BlockMatching); // SAD correlation
+        QVERIFY(s.matcher.kind == MatcherKind::Sad); // SAD correlation, without a blind band
         QCOMPARE(s.matcher.range.minDisparity, 0);
         QCOMPARE(s.matcher.range.numDisparities, numDisparities);
         QVERIFY(s.matcher.range.numDisparities % 16 == 0);

@@ -101,6 +101,73 @@ private slots:
         QTEST(name(d.multi), "multi");
     }
 
+    // SPEC 4a: an unknown window (too little of it matched) is never an outcome.
+    void knownShareGuard_data()
+    {
+        QTest::addColumn<QList<double>>("means");
+        QTest::addColumn<QList<double>>("fractions");
+        QTest::addColumn<QList<bool>>("unknown");
+        QTest::addColumn<QString>("mean");
+        QTest::addColumn<QString>("threshold");
+        QTest::addColumn<QString>("multi");
+        QTest::newRow("all three unknown: stop, whatever the numbers say")
+            << QList<double>{0, 0, 0} << QList<double>{0, 0, 0} << QList<bool>{true, true, true} << "stop" << "stop"
+            << "stop";
+        QTest::newRow("blind left window reads mean 0 and count 0: never left")
+            << QList<double>{0, 60, 40} << QList<double>{0, 0.1, 0.05} << QList<bool>{true, false, false} << "right"
+            << "forward" << "right";
+        QTest::newRow("one side unknown, center blocked: the known side")
+            << QList<double>{80, 90, 0} << QList<double>{0.1, 0.5, 0} << QList<bool>{false, false, true} << "left"
+            << "left" << "left";
+        QTest::newRow("center unknown: threshold steers to the known side with the smaller mean")
+            << QList<double>{50, 0, 30} << QList<double>{0.1, 0, 0.1} << QList<bool>{false, true, false} << "right"
+            << "right" << "left";
+        QTest::newRow("center unknown, sides blocked: multi rotates")
+            << QList<double>{150, 0, 140} << QList<double>{0.5, 0, 0.6} << QList<bool>{false, true, false} << "right"
+            << "right" << "rotate";
+        QTest::newRow("both sides unknown, center blocked: threshold rotates")
+            << QList<double>{0, 150, 0} << QList<double>{0, 0.6, 0} << QList<bool>{true, false, true} << "forward"
+            << "rotate" << "rotate";
+        QTest::newRow("both sides unknown, center clear: forward")
+            << QList<double>{0, 40, 0} << QList<double>{0, 0.05, 0} << QList<bool>{true, false, true} << "forward"
+            << "forward" << "forward";
+        QTest::newRow("only the center unknown and nothing blocked: the tie goes left, not to the center")
+            << QList<double>{20, 0, 20} << QList<double>{0.0, 0.0, 0.0} << QList<bool>{false, true, false} << "left"
+            << "left" << "left";
+    }
+
+    void knownShareGuard()
+    {
+        QFETCH(QList<double>, means);
+        QFETCH(QList<double>, fractions);
+        QFETCH(QList<bool>, unknown);
+        auto windows = summaries({means[0], means[1], means[2]}, {fractions[0], fractions[1], fractions[2]});
+        for (int k = 0; k < kWindowCount; ++k) {
+            windows[k].unknown = unknown[k];
+            windows[k].known = unknown[k] ? 0.0 : 1.0;
+        }
+        const Decisions d = decide(windows, 0.20);
+        QTEST(name(d.mean), "mean");
+        QTEST(name(d.threshold), "threshold");
+        QTEST(name(d.multi), "multi");
+    }
+
+    // min-known marks a window unknown strictly below it; 0 marks none (the paper's behaviour).
+    void knownShareThreshold()
+    {
+        WindowStats w;
+        w.pixels = 100;
+        w.valid = 25;
+        QCOMPARE(knownShare(w), 0.25);
+        QVERIFY(!summarize(w, InvalidPolicy::Zero, 255.0, 0.25).unknown);
+        QVERIFY(summarize(w, InvalidPolicy::Zero, 255.0, 0.26).unknown);
+        w.valid = 0;
+        QVERIFY(!summarize(w, InvalidPolicy::Zero, 255.0, 0.0).unknown);
+        QCOMPARE(summarize(w, InvalidPolicy::Zero, 255.0, 0.0).known, 0.0);
+        WindowStats empty;
+        QCOMPARE(knownShare(empty), 1.0);
+    }
+
     void selectedMethodIsTheSuggestion()
     {
         FrameStats stats;
@@ -126,8 +193,9 @@ private slots:
 
     void names()
     {
-        for (Direction d : {Direction::Forward, Direction::Left, Direction::Right, Direction::Rotate})
+        for (Direction d : {Direction::Forward, Direction::Left, Direction::Right, Direction::Rotate, Direction::Stop})
             QVERIFY(directionFromString(toString(d)) == d);
+        QCOMPARE(name(Direction::Stop), QStringLiteral("stop"));
         QCOMPARE(name(Direction::Rotate), QStringLiteral("rotate"));
         QVERIFY(decisionMethodFromString("multi") == DecisionMethod::Multi);
         QVERIFY(invalidPolicyFromString("obstacle") == InvalidPolicy::Obstacle);

@@ -226,7 +226,71 @@ private slots:
         QCOMPARE(summary.fraction, 1.0);
         DecisionParameters p;
         p.invalid = InvalidPolicy::Exclude;
+        p.minKnown = 0.0; // the paper's behaviour: blocked everywhere, so rotate
         QVERIFY(evaluate(map, p).decisions.multi == Direction::Rotate);
+        p.minKnown = 0.25; // nothing matched at all: stop
+        const FrameDecision guarded = evaluate(map, p);
+        QVERIFY(guarded.decisions.mean == Direction::Stop && guarded.decisions.threshold == Direction::Stop
+                && guarded.decisions.multi == Direction::Stop);
+    }
+
+    // The policies only change what an invalid pixel reads as; the guard looks at whether it was
+    // matched at all, under every policy, and leaves the section 3 values as they are.
+    void guardUnderEveryPolicy_data()
+    {
+        QTest::addColumn<int>("policy");
+        QTest::newRow("zero") << int(InvalidPolicy::Zero);
+        QTest::newRow("exclude") << int(InvalidPolicy::Exclude);
+        QTest::newRow("obstacle") << int(InvalidPolicy::Obstacle);
+    }
+
+    void guardUnderEveryPolicy()
+    {
+        QFETCH(int, policy);
+        // A left window that is 90 % unmatched (a textureless wall), a blocked center, a clear right.
+        DisparityMap map = uniformMap(30, 10, 20.0f);
+        for (int y = 0; y < 10; ++y) {
+            for (int x = 0; x < 10; ++x)
+                map.pixels(y, x) = (y == 0) ? 10.0f : kNaN;
+            for (int x = 10; x < 20; ++x)
+                map.pixels(y, x) = 200.0f;
+        }
+        DecisionParameters p;
+        p.invalid = static_cast<InvalidPolicy>(policy);
+        const FrameDecision d = evaluate(map, p);
+        QCOMPARE(d.summaries[LeftWindow].known, 0.1);
+        QVERIFY(d.summaries[LeftWindow].unknown);
+        QVERIFY(!d.summaries[CenterWindow].unknown && !d.summaries[RightWindow].unknown);
+        QVERIFY(d.decisions.mean == Direction::Right);
+        QVERIFY(d.decisions.threshold == Direction::Right);
+        QVERIFY(d.decisions.multi == Direction::Right);
+        // The guard does not rewrite section 3: fraction = above / denominator still holds.
+        const WindowSummary plain = summarize(d.stats.windows[LeftWindow], p.invalid, p.maxDisparity);
+        QCOMPARE(d.summaries[LeftWindow].mean, plain.mean);
+        QCOMPARE(d.summaries[LeftWindow].fraction, plain.fraction);
+        QCOMPARE(d.summaries[LeftWindow].above, plain.above);
+    }
+
+    // A real ground-truth map (Teddy) with its left third covered: the covered window is unknown
+    // and never chosen, where the paper's zero policy would read it as free.
+    void coveredWindowOnRealGroundTruth()
+    {
+        auto map = readDisparityMap(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png", DisparityEncoding{4.0, 0.0});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        const int third = map->width() / 3;
+        map->pixels.colRange(0, third).setTo(kNaN);
+        DecisionParameters p;
+        p.threshold = 30.0;
+        p.minKnown = 0.0;
+        const FrameDecision paper = evaluate(*map, p);
+        QVERIFY(paper.decisions.mean == Direction::Left); // mean 0: the paper goes where nothing was seen
+        p.minKnown = 0.25;
+        const FrameDecision guarded = evaluate(*map, p);
+        QVERIFY(guarded.summaries[LeftWindow].unknown);
+        QCOMPARE(guarded.summaries[LeftWindow].known, 0.0);
+        for (Direction d : {guarded.decisions.mean, guarded.decisions.threshold, guarded.decisions.multi})
+            QVERIFY2(d != Direction::Left, toString(d).data());
+        QVERIFY(guarded.decisions.mean != Direction::Stop);
     }
 
     void bands_data()
@@ -271,6 +335,20 @@ private slots:
         QCOMPARE(s.windows[LeftWindow].blind, 240LL * 213);
         QCOMPARE(s.windows[CenterWindow].blind, 240LL * (256 - 213));
         QCOMPARE(s.windows[RightWindow].blind, 0LL);
+    }
+
+    // A value in a blind column is not a match (a map from elsewhere may hold anything there):
+    // it is invalid, so the window is unknown rather than free.
+    void blindColumnsAreNeverValid()
+    {
+        DisparityMap map = uniformMap(640, 10, 5.0f);
+        map.blindColumns = 256;
+        const FrameDecision d = evaluate(map, DecisionParameters{});
+        QCOMPARE(d.stats.windows[LeftWindow].valid, 0LL);
+        QCOMPARE(d.stats.windows[CenterWindow].valid, 10LL * (426 - 256));
+        QCOMPARE(d.stats.windows[RightWindow].valid, 10LL * 214);
+        QVERIFY(d.summaries[LeftWindow].unknown);
+        QVERIFY(d.decisions.mean != Direction::Left && d.decisions.multi != Direction::Left);
     }
 
     void teddyGroundTruthMatchesPlainComputation_data()
@@ -321,6 +399,10 @@ private slots:
             QVERIFY(close(exclude.fraction, a / v));
             QVERIFY(close(obstacle.mean, (plain.s + (n - v) * dmax) / n));
             QVERIFY(close(obstacle.fraction, (a + n - v) / n));
+            // `above` is A of SPEC 3 under each policy, so that fraction = above / denominator.
+            QCOMPARE(zero.above, plain.a);
+            QCOMPARE(exclude.above, plain.a);
+            QCOMPARE(obstacle.above, plain.a + plain.n - plain.v);
         }
     }
 };

@@ -132,6 +132,63 @@ private slots:
         QCOMPARE(cv::countNonZero(map->validMask()), 10);
     }
 
+    // SPEC 3: a PFM's values are pixels as stored; the scale field's magnitude is not a unit.
+    void pfmScaleMagnitudeIsIgnored()
+    {
+        cv::Mat1f image(2, 3, 40.5f);
+        const std::string path = file("middlebury-scale.pfm");
+        std::string bytes = "Pf\n3 2\n-0.003922\n";
+        for (int i = 0; i < 6; ++i)
+            bytes.append(reinterpret_cast<const char *>(&image(0, 0)), 4);
+        writeBytes(path, bytes);
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QCOMPARE(double(map->pixels(1, 2)), 40.5);
+        // --disparity-scale still applies on top, as for any map.
+        QCOMPARE(double(readDisparityMap(path, DisparityEncoding{2.0, 0.0})->pixels(0, 0)), 20.25);
+    }
+
+    // The real Middlebury 2014 file (written with scale -0.003922): disparities of 9.4 to 62.9 px,
+    // not 255 times that. Values checked against the file's own bytes.
+    void middlebury2014PfmReadsAsStored()
+    {
+        const std::string path = STEREOAVOID_TESTS_DATA "/middlebury-motorcycle-2014/disp1GT.pfm";
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QCOMPARE(map->width(), 741);
+        QCOMPARE(map->height(), 497);
+        double low = 0.0, high = 0.0;
+        cv::minMaxLoc(map->pixels, &low, &high, nullptr, nullptr, map->validMask());
+        QVERIFY2(std::abs(low - 9.434986) < 1e-4 && std::abs(high - 62.880585) < 1e-4,
+                 qPrintable(QStringLiteral("range %1..%2").arg(low).arg(high)));
+        QCOMPARE(cv::countNonZero(map->validMask()), 362328); // inf is unknown
+        QVERIFY(std::abs(map->pixels(0, 370) - 22.8392f) < 1e-3f); // first row of the image: last in the file
+        QVERIFY(std::abs(map->pixels(248, 370) - 54.1126f) < 1e-3f);
+        QVERIFY(std::isnan(map->pixels(248, 100)));
+    }
+
+    void brokenPfm_data()
+    {
+        QTest::addColumn<QByteArray>("bytes");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("data shorter than the header says") << QByteArray("Pf\n4 4\n-1.0\n0123456789") << "truncated PFM";
+        QTest::newRow("no height") << QByteArray("Pf\n4 x\n-1.0\n") << "no valid width and height";
+        QTest::newRow("zero scale") << QByteArray("Pf\n1 1\n0\n\0\0\0\0", 15) << "no valid scale";
+        QTest::newRow("colour PFM") << QByteArray("PF\n1 1\n-1.0\n000011112222") << "3 channels";
+    }
+
+    void brokenPfm()
+    {
+        QFETCH(QByteArray, bytes);
+        QFETCH(QString, problem);
+        const std::string path = file("broken.pfm");
+        writeBytes(path, bytes.toStdString());
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY(!map);
+        const QString error = QString::fromStdString(map.error());
+        QVERIFY2(error.startsWith(QString::fromStdString(path)) && error.contains(problem), qPrintable(error));
+    }
+
     void realGroundTruth()
     {
         const auto map = readDisparityMap(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png", DisparityEncoding{4.0, 0.0});

@@ -1,3 +1,4 @@
 stereoavoid_add_test(tst_parametertable SOURCES tst_parametertable.cpp LIBRARIES StereoAvoid::Settings)
 stereoavoid_add_test(tst_settingsjson SOURCES tst_settingsjson.cpp LIBRARIES StereoAvoid::Settings)
 stereoavoid_add_test(tst_profilefile SOURCES tst_profilefile.cpp LIBRARIES StereoAvoid::Settings)
+stereoavoid_add_test(tst_settingscheck SOURCES tst_settingscheck.cpp LIBRARIES StereoAvoid::Settings)

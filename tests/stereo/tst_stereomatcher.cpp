@@ -103,17 +103,21 @@ private slots:
         const Scene s = ::scene(QStringLiteral("teddy"));
         const auto pair = readImagePair(s.left, s.right);
         QVERIFY(pair);
-        StereoMatcher matcher; // 256 disparities on a 450 px wide pair
+        // OpenCV's StereoBM with 256 disparities on a 450 px wide pair.
+        StereoMatcher matcher(MatcherParameters::defaultsFor(MatcherKind::BlockMatching));
         const auto d = matcher.compute(pair->left, pair->right);
         QVERIFY(d);
         QCOMPARE(d->blindColumns, 256);
         QCOMPARE(cv::countNonZero(d->validMask().colRange(0, 256)), 0);
         QVERIFY(cv::countNonZero(d->validMask().colRange(256, 450)) > 0);
 
-        MatcherParameters p;
+        MatcherParameters p = MatcherParameters::defaultsFor(MatcherKind::BlockMatching);
         p.range = SearchRange{-16, 64};
         QVERIFY(matcher.setParameters(p));
         QCOMPARE(matcher.compute(pair->left, pair->right)->blindColumns, 48);
+        // Our SAD matcher, the default, is blind only in the first half block.
+        QVERIFY(matcher.setParameters(MatcherParameters{}));
+        QCOMPARE(matcher.compute(pair->left, pair->right)->blindColumns, 7);
         QCOMPARE(SearchRange(0, 256).blindColumns(200), 200); // never past the image
     }
 

@@ -20,6 +20,7 @@ private slots:
         QTest::addColumn<double>("minimumValid"); // of the columns the matcher searched
         // Measured: bm 33-71 %, sgbm 77-93 % of the searched columns.
         for (const char *scene : {"chair01", "garden01", "lantern01", "stones01", "wall01"}) {
+            QTest::addRow("%s, sad (the default)", scene) << QString::fromLatin1(scene) << int(MatcherKind::Sad) << 0.30;
             QTest::addRow("%s, block matching", scene) << QString::fromLatin1(scene) << int(MatcherKind::BlockMatching) << 0.30;
             QTest::addRow("%s, semi-global", scene) << QString::fromLatin1(scene) << int(MatcherKind::SemiGlobal) << 0.70;
         }
@@ -44,8 +45,18 @@ private slots:
         QCOMPARE(frame->rectifiedLeft.cols, 640);
         QCOMPARE(frame->disparity.width(), 640);
 
-        const FrameDecision d = evaluate(frame->disparity, DecisionParameters{});
+        DecisionParameters paper;
+        paper.minKnown = 0.0;
+        const FrameDecision d = evaluate(frame->disparity, paper);
+        const FrameDecision guarded = evaluate(frame->disparity, DecisionParameters{});
         const WindowStats &left = d.stats.windows[LeftWindow];
+        if (static_cast<MatcherKind>(kind) == MatcherKind::Sad) {
+            // Our matcher is blind only in the first half block: the left window is seen.
+            QCOMPARE(frame->disparity.blindColumns, 7);
+            QVERIFY(left.valid > left.pixels / 4);
+            QVERIFY(!guarded.summaries[LeftWindow].unknown);
+            return;
+        }
         QCOMPARE(left.valid, 0LL);          // 256 disparities: the left window is blind
         QCOMPARE(left.blind, left.pixels);
         // What was searched is mostly matched.
@@ -56,8 +67,12 @@ private slots:
               100.0 * valid / searched, toString(d.decisions.mean).data(), toString(d.decisions.threshold).data(),
               toString(d.decisions.multi).data());
         QVERIFY2(valid / searched > minimumValid, qPrintable(QString::number(valid / searched)));
-        // The zero policy reads the blind left window as free: mean disparity 0, so "mean" says left.
+        // The paper's zero policy reads the blind left window as free: mean disparity 0, so "mean"
+        // says left. The known-share guard never chooses it.
         QVERIFY(d.decisions.mean == Direction::Left);
+        QVERIFY(guarded.summaries[LeftWindow].unknown);
+        for (Direction g : {guarded.decisions.mean, guarded.decisions.threshold, guarded.decisions.multi})
+            QVERIFY2(g != Direction::Left && g != Direction::Stop, toString(g).data());
     }
 };
 

@@ -512,7 +512,7 @@ private slots:
         QVERIFY(emitted.values[0].matcher == MatcherParameters{});
         QCOMPARE(emitted.values[0].disparityEncoding.scale, 256.0);
         QCOMPARE(panel.findChild<QDoubleSpinBox *>("threshold")->value(), 120.0);
-        QCOMPARE(panel.findChild<QComboBox *>("matcher")->currentText(), QStringLiteral("bm"));
+        QCOMPARE(panel.findChild<QComboBox *>("matcher")->currentText(), QStringLiteral("sad"));
         QCOMPARE(panel.findChild<QSpinBox *>("block-size")->value(), 15);
     }
 

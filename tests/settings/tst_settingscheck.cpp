@@ -1,0 +1,71 @@
+// Settings that cannot work are refused with a message (SPEC 4a, last point).
+#include "core/settings/SettingsCheck.h"
+
+#include <QTest>
+
+using namespace stereoavoid;
+
+class TestSettingsCheck : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void defaultsWork() { QVERIFY(checkReachable(Settings{}, 480)); }
+
+    void unreachableThreshold_data()
+    {
+        QTest::addColumn<double>("threshold");
+        QTest::addColumn<int>("numDisparities");
+        QTest::addColumn<bool>("refused");
+        QTest::newRow("paper: T 120 with 256 disparities") << 120.0 << 256 << false;
+        QTest::newRow("T just below the largest disparity") << 254.5 << 256 << false;
+        QTest::newRow("T equal to the largest disparity: nothing is ever above it") << 255.0 << 256 << true;
+        QTest::newRow("T 120 with 64 disparities (0..63)") << 120.0 << 64 << true;
+    }
+
+    void unreachableThreshold()
+    {
+        QFETCH(double, threshold);
+        QFETCH(int, numDisparities);
+        QFETCH(bool, refused);
+        Settings s;
+        s.decision.threshold = threshold;
+        s.matcher.range.numDisparities = numDisparities;
+        const auto checked = checkReachable(s, 0);
+        QCOMPARE(!checked, refused);
+        if (refused) {
+            const QString message = QString::fromStdString(checked.error());
+            const QString largest = QString::number(numDisparities - 1);
+            QVERIFY2(message.startsWith(QLatin1String("--threshold: ")), qPrintable(message));
+            QVERIFY2(message.contains(QStringLiteral("search range is 0..%1 px").arg(largest)), qPrintable(message));
+            QVERIFY2(message.contains(QStringLiteral("--num-disparities %1").arg(numDisparities)), qPrintable(message));
+            QVERIFY2(message.contains(QStringLiteral("T must be below %1 px").arg(largest)), qPrintable(message));
+        }
+    }
+
+    void emptyBand()
+    {
+        Settings s;
+        s.decision.band = Band{0.5, 0.501};
+        QVERIFY(checkReachable(s, 0)); // height unknown: only T is checked
+        QVERIFY(checkReachable(s, 2000)); // row 1000 at 2000 rows
+        const auto refused = checkReachable(s, 480);
+        QVERIFY(!refused);
+        const QString message = QString::fromStdString(refused.error());
+        QVERIFY2(message.startsWith(QLatin1String("--band: 0.5,0.501 holds no row of the 480-row")), qPrintable(message));
+    }
+
+    void profileKeysNameTheProfile()
+    {
+        Settings s;
+        s.decision.threshold = 300.0;
+        const auto refused = checkReachable(s, 480, [](std::string_view key) {
+            return "profile field.json, key \"" + std::string(key) + "\"";
+        });
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().starts_with("profile field.json, key \"threshold\": "), refused.error().c_str());
+    }
+};
+
+QTEST_APPLESS_MAIN(TestSettingsCheck)
+#include "tst_settingscheck.moc"
