@@ -2,10 +2,12 @@
 
 #include "core/settings/ParameterTable.h"
 #include "core/settings/ProfileFile.h"
+#include "core/settings/SettingsCheck.h"
 #include "core/settings/TriclopsProfile.h"
 
 #include <QCommandLineOption>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -221,6 +223,19 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     }
     if (auto valid = o.settings.matcher.validate(); !valid)
         return usage(QString::fromStdString(valid.error()));
+    if (!o.thresholdMetres) {
+        // A value the profile set and the command line left is named as the profile's key.
+        const QString profile = given("profile") ? text("profile") : QString();
+        const auto name = [&](std::string_view key) {
+            const bool fromCommandLine = std::find(o.givenParameters.begin(), o.givenParameters.end(), key)
+                != o.givenParameters.end();
+            if (profile.isEmpty() || fromCommandLine)
+                return optionName(key);
+            return "profile " + profile.toStdString() + ", key \"" + std::string(key) + "\"";
+        };
+        if (auto reachable = checkReachable(o.settings, 0, name); !reachable)
+            return usage(QString::fromStdString(reachable.error()));
+    }
 
     o.disparityFile = optionalText("disparity");
     o.leftFile = optionalText("left");

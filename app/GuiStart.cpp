@@ -1,17 +1,18 @@
 #include "app/GuiStart.h"
 
 #include "core/pipeline/Pipeline.h"
+#include "core/settings/SettingsCheck.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
 #include "ui/TeleopPanel.h"
 
 namespace stereoavoid {
 
-std::expected<void, std::string> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                             bool everyFrame)
+std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                              bool everyFrame)
 {
     if (options.calibrationFile && !window.loadCalibration(*options.calibrationFile))
-        return std::unexpected(options.calibrationFile->toStdString() + ": the calibration cannot be used");
+        return std::unexpected(StartFailure{ExitBadInput, options.calibrationFile->toStdString() + ": the calibration cannot be used"});
 
     SourceChoice choice;
     choice.loop = options.loop;
@@ -27,20 +28,22 @@ std::expected<void, std::string> startSource(MainWindow &window, Pipeline &pipel
     if (everyFrame)
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
     if (!window.openSource(choice))
-        return std::unexpected(window.sourcePanel()->lastMessage().toStdString());
+        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString()});
 
     // Given on the command line, the hold and the watchdog replace the ones the window remembers;
     // the stream starts only when asked for.
     if (options.holdFrames > 0 || options.holdMs > 0 || options.staleMs > 0)
         window.teleopPanel()->setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
     if (!options.udpTarget.isEmpty() && !window.teleopPanel()->startStreaming(options.udpTarget))
-        return std::unexpected("--udp: " + window.teleopPanel()->lastError().toStdString());
+        return std::unexpected(StartFailure{ExitBadUsage, "--udp: " + window.teleopPanel()->lastError().toStdString()});
 
     if (options.thresholdMetres) {
         if (!window.calibration())
-            return std::unexpected(std::string("--threshold in metres needs a calibration (--calibration) to become pixels"));
+            return std::unexpected(StartFailure{ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"});
         Settings s = window.settings();
         s.decision.threshold = window.calibration()->disparityAt(*options.thresholdMetres);
+        if (auto reachable = checkReachable(s, 0); !reachable)
+            return std::unexpected(StartFailure{ExitBadUsage, reachable.error()});
         window.applySettings(s);
     }
     return {};

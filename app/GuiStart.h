@@ -1,6 +1,7 @@
 #pragma once
 
 #include "app/CommandLine.h"
+#include "app/ExitCode.h"
 
 #include <expected>
 #include <string>
@@ -10,10 +11,17 @@ namespace stereoavoid {
 class MainWindow;
 class Pipeline;
 
+// Why what the command line names could not be started: the exit code of its kind (bad usage or
+// bad input) and the message.
+struct StartFailure {
+    int exitCode = ExitBadInput;
+    std::string message;
+};
+
 // Opens what the command line names (a pair, --source, or the sample) in the window, with the
 // command line's calibration and T in metres. `everyFrame`: an offline run that must see every
 // frame of a file source.
-std::expected<void, std::string> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                             bool everyFrame);
+std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                              bool everyFrame);
 
 } // namespace stereoavoid

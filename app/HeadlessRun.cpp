@@ -9,6 +9,7 @@
 #include "core/pipeline/FrameAnalyzer.h"
 #include "core/io/FrameReport.h"
 #include "core/settings/ParameterTable.h"
+#include "core/settings/SettingsCheck.h"
 #include "core/io/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
@@ -99,6 +100,11 @@ std::expected<std::unique_ptr<SweepOutput>, Failure> openSweep(const RunOptions 
     auto settings = expandSweep(options.settings, options.sweeps);
     if (!settings)
         return std::unexpected(Failure{ExitBadUsage, QString::fromStdString(settings.error())});
+    for (const SweepSetting &s : *settings) {
+        // A sweep over an unreachable T would report every window free for it.
+        if (auto reachable = checkReachable(s.settings, 0); !reachable)
+            return std::unexpected(Failure{ExitBadUsage, QString::fromStdString("--sweep " + s.label + ": " + reachable.error())});
+    }
     auto output = SweepOutput::open(options.reportFile, std::move(*settings), plot);
     if (!output)
         return std::unexpected(badInput(output.error()));

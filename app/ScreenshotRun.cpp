@@ -51,8 +51,8 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
 
     auto started = startSource(window, pipeline, options, /*everyFrame*/ true);
     if (!started) {
-        err << "stereo-avoid: " << QString::fromStdString(started.error()) << Qt::endl;
-        return ExitBadInput;
+        err << "stereo-avoid: " << QString::fromStdString(started.error().message) << Qt::endl;
+        return started.error().exitCode;
     }
     window.show();
 

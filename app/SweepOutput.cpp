@@ -31,8 +31,8 @@ std::expected<std::unique_ptr<SweepOutput>, std::string> SweepOutput::open(const
     if (!out->m_rows.open(QIODevice::WriteOnly | QIODevice::Truncate))
         return std::unexpected(out->m_rows.fileName().toStdString() + ": cannot be written ("
                                + out->m_rows.errorString().toStdString() + ")");
-    out->m_rows.write("setting,method,threshold,rate,invalid,frame,source,decision_mean,decision_threshold,"
-                      "decision_multi,decision\n");
+    out->m_rows.write("setting,method,threshold,rate,invalid,min_known,frame,source,decision_mean,"
+                      "decision_threshold,decision_multi,decision\n");
     return out;
 }
 
@@ -49,6 +49,7 @@ std::expected<void, std::string> SweepOutput::add(const FrameResult &frame)
                               QString::number(p.threshold, 'g', 10),
                               QString::number(p.rate, 'g', 10),
                               QLatin1String(toString(p.invalid).data()),
+                              QString::number(p.minKnown, 'g', 10),
                               QString::number(frame.report.frame),
                               csvField(QString::fromStdString(frame.report.source)),
                               name(d.mean),
@@ -65,25 +66,17 @@ std::expected<void, std::string> SweepOutput::add(const FrameResult &frame)
 std::expected<void, std::string> SweepOutput::finish(QStringList *summaryLines)
 {
     m_rows.close();
-    QByteArray summary = "setting,frames,forward,left,right,rotate\n";
+    QByteArray summary = "setting,frames,forward,left,right,rotate,stop\n";
     for (const SweepCount &c : m_counts) {
-        summary += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
-                       .arg(csvField(QString::fromStdString(c.label)))
-                       .arg(c.total())
-                       .arg(c.counts[0])
-                       .arg(c.counts[1])
-                       .arg(c.counts[2])
-                       .arg(c.counts[3])
-                       .toUtf8();
-        if (summaryLines) {
-            *summaryLines << QString::fromUtf8(QJsonDocument(QJsonObject{{"setting", QString::fromStdString(c.label)},
-                                                                         {"frames", c.total()},
-                                                                         {"forward", c.counts[0]},
-                                                                         {"left", c.counts[1]},
-                                                                         {"right", c.counts[2]},
-                                                                         {"rotate", c.counts[3]}})
-                                                   .toJson(QJsonDocument::Compact));
+        QStringList fields{csvField(QString::fromStdString(c.label)), QString::number(c.total())};
+        QJsonObject line{{"setting", QString::fromStdString(c.label)}, {"frames", c.total()}};
+        for (int d = 0; d < kDirectionCount; ++d) {
+            fields << QString::number(c.counts[std::size_t(d)]);
+            line.insert(QLatin1String(toString(static_cast<Direction>(d)).data()), c.counts[std::size_t(d)]);
         }
+        summary += fields.join(QLatin1Char(',')).toUtf8() + '\n';
+        if (summaryLines)
+            *summaryLines << QString::fromUtf8(QJsonDocument(line).toJson(QJsonDocument::Compact));
     }
     if (!writeWholeFile(summaryPath(), summary))
         return std::unexpected(summaryPath().toStdString() + ": cannot be written");

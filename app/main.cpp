@@ -58,7 +58,7 @@ int runGui(const RunOptions &options)
         window.sourcePanel()->setMessage(QStringLiteral("--disparity decides on a single map: use it with --headless"), true);
     } else if (auto started = startSource(window, pipeline, options, false); !started) {
         // Reported in the window, which stays open for the operator to choose another source.
-        window.sourcePanel()->setMessage(QString::fromStdString(started.error()), true);
+        window.sourcePanel()->setMessage(QString::fromStdString(started.error().message), true);
     }
     const int code = QCoreApplication::exec();
     pipeline.stop();

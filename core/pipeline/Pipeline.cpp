@@ -1,5 +1,7 @@
 #include "core/pipeline/Pipeline.h"
 
+#include "core/settings/SettingsCheck.h"
+
 #include "core/base/Stopwatch.h"
 
 #include <QLoggingCategory>
@@ -40,6 +42,8 @@ std::expected<void, std::string> Pipeline::setSettings(const Settings &settings)
 {
     if (auto valid = settings.matcher.validate(); !valid)
         return valid;
+    if (auto reachable = checkReachable(settings, 0); !reachable)
+        return reachable;
     {
         const std::lock_guard lock(m_mutex);
         if (!(settings.matcher == m_settings.matcher))

@@ -32,6 +32,14 @@ struct Run {
 Run run(const QStringList &arguments)
 {
     QProcess process;
+    // Without a runtime folder Qt warns on stderr, which would hide whether ours is one line.
+    static QTemporaryDir runtime;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    if (!environment.contains(QStringLiteral("XDG_RUNTIME_DIR"))) {
+        QFile::setPermissions(runtime.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        environment.insert(QStringLiteral("XDG_RUNTIME_DIR"), runtime.path());
+    }
+    process.setProcessEnvironment(environment);
     process.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
     Run r;
     if (!process.waitForFinished(30000)) {
@@ -259,8 +267,8 @@ private slots:
                 QCOMPARE(w["fraction"].toDouble(), w["above"].toDouble() / w["pixels"].toDouble()); // policy zero
                 if (!w["unknown"].toBool())
                     continue;
-                for (const QString &method : {"mean", "threshold", "multi"})
-                    QVERIFY2(decisions[method].toString() != names[k], line.constData());
+                for (const char *method : {"mean", "threshold", "multi"})
+                    QVERIFY2(decisions[QLatin1String(method)].toString() != names[k], line.constData());
             }
         }
     }
@@ -360,7 +368,7 @@ private slots:
             const QJsonObject row = QJsonDocument::fromJson(summary[i]).object();
             QCOMPARE(row["setting"].toString(), QStringLiteral("threshold=%1").arg(t));
             QCOMPARE(row["frames"].toInt(), 5);
-            for (const char *d : {"forward", "left", "right", "rotate"})
+            for (const char *d : {"forward", "left", "right", "rotate", "stop"})
                 QCOMPARE(row[QLatin1String(d)].toInt(), expected.value(QLatin1String(d)));
         }
         QFile rows(m_dir.filePath(QStringLiteral("t-sweep.csv")));
@@ -369,6 +377,41 @@ private slots:
         QVERIFY(QFile::exists(m_dir.filePath(QStringLiteral("t-sweep-summary.csv"))));
         const QImage plot(m_dir.filePath(QStringLiteral("t-sweep-summary.png")));
         QVERIFY(!plot.isNull() && plot.width() >= 800);
+    }
+
+    // min-known is sweepable: at 0 (the paper) StereoBM's blind left window reads as free and
+    // "mean" goes left on every frame; from 0.25 on, never.
+    void sweepOverTheKnownShare()
+    {
+        const QString base = m_dir.filePath(QStringLiteral("q-sweep.csv"));
+        const Run sweep = run({"--source", "sample", "--fps", "0", "--frames", "5", "--matcher", "bm", "--method", "mean",
+                               "--sweep", "min-known=0:0.5:0.25", "--report", base});
+        QVERIFY2(sweep.exitCode == 0, sweep.err.constData());
+        const QList<QByteArray> summary = sweep.out.trimmed().split('\n');
+        QCOMPARE(summary.size(), 3);
+        QCOMPARE(QJsonDocument::fromJson(summary[0]).object()["setting"].toString(), QStringLiteral("min-known=0"));
+        QCOMPARE(QJsonDocument::fromJson(summary[0]).object()["left"].toInt(), 5);
+        for (int i = 1; i < 3; ++i)
+            QCOMPARE(QJsonDocument::fromJson(summary[i]).object()["left"].toInt(), 0);
+    }
+
+    // A profile's unreachable T is refused naming the profile and its key; the command line's
+    // own value on top of it is named as the option.
+    void profileWithAnUnreachableThreshold()
+    {
+        const QString profile = m_dir.filePath(QStringLiteral("far.json"));
+        {
+            QFile f(profile);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"format":"stereoavoid-settings","version":1,"name":"far","parameters":{"threshold":300}})");
+        }
+        const Run r = run({"--headless", "--source", "sample", "--profile", profile});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("profile " + profile.toUtf8() + ", key \"threshold\": T = 300 px can never be exceeded"),
+                 r.err.constData());
+        const Run fixed = run({"--headless", "--source", "sample", "--frames", "1", "--fps", "0", "--profile", profile,
+                               "--threshold", "120"});
+        QVERIFY2(fixed.exitCode == 0, fixed.err.constData());
     }
 
     void calibrateThenUse()
@@ -501,6 +544,24 @@ private slots:
                                             << "--threshold: -5 is out of range; allowed: a number from 0 to 1024";
         QTest::newRow("threshold not a number") << QStringList{"--headless", "--threshold", "near"}
                                                 << "--threshold: 'near' is not a number";
+        // SPEC 4a: settings that cannot work are refused, not run.
+        QTest::newRow("T at the largest disparity: nothing is ever above it")
+            << QStringList{"--headless", "--threshold", "255"}
+            << "--threshold: T = 255 px can never be exceeded: the search range is 0..255 px (--min-disparity 0, "
+               "--num-disparities 256), so T must be below 255 px";
+        QTest::newRow("T out of a smaller search range")
+            << QStringList{"--headless", "--num-disparities", "64"} << "T must be below 63 px";
+        QTest::newRow("T in metres nearer than the search range reaches")
+            << QStringList{"--headless", "--source", "sample", "--threshold", "0.1m"} << "can never be exceeded";
+        QTest::newRow("T in metres in a screenshot run")
+            << QStringList{"--screenshot", "/tmp/never-written", "--source", "sample", "--threshold", "0.1m"}
+            << "can never be exceeded";
+        QTest::newRow("a band of no row")
+            << QStringList{"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--band", "0.5,0.501"}
+            << "--band: 0.5,0.501 selects no whole row of the 375-row map";
+        QTest::newRow("a sweep over an unreachable T")
+            << QStringList{"--headless", "--source", "sample", "--sweep", "threshold=200:300:100"}
+            << "--sweep threshold=300: --threshold: T = 300 px can never be exceeded";
         QTest::newRow("unknown method") << QStringList{"--headless", "--method", "median"}
                                         << "--method: 'median' is not a valid choice; allowed: mean, threshold or multi";
         QTest::newRow("unknown invalid policy") << QStringList{"--headless", "--invalid", "ignore"}
