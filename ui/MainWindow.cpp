@@ -345,7 +345,8 @@ void MainWindow::applySettings(const Settings &settings)
     m_colorBar->setRange(settings.matcher.range.minDisparity, settings.matcher.range.maxDisparity());
     m_colorBar->setThreshold(settings.decision.threshold);
     m_timeline->setSelectedMethod(settings.decision.method);
-    m_link.setMethod(settings.decision.method);
+    if (m_link.state().sequence < 0)
+        m_link.setMethod(settings.decision.method); // with a frame, the re-decided one switches it
 }
 
 void MainWindow::selectMethod(DecisionMethod method)
@@ -471,6 +472,8 @@ void MainWindow::onResult(const PipelineResult &result)
     if (!result.decisionOnly) {
         m_link.feed(result.frame, result.measurements.latencyMs); // every fresh result, drawn or not
         m_readouts->countResult();
+    } else if (result.frame.report.parameters.method != m_link.state().method) {
+        m_link.switchMethod(result.frame); // the new method's outcome at once, not the old one held
     }
     if (m_renderEveryResult)
         render();
@@ -501,6 +504,7 @@ void MainWindow::render()
                                                             : QImage());
     m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
     m_windowStats->setReport(report);
+    m_parameters->setFrameHeight(report.decision.stats.height);
     m_histogram->setHistograms(computeWindowHistograms(frame.disparity, report.decision.stats, report.parameters.maxDisparity),
                                report.parameters.maxDisparity, report.parameters.threshold);
     if (!result.decisionOnly)

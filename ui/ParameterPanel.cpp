@@ -1,6 +1,7 @@
 #include "ui/ParameterPanel.h"
 
 #include "core/settings/ProfileFile.h"
+#include "core/settings/SettingsCheck.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -481,6 +482,10 @@ void ParameterPanel::accept()
 {
     if (auto valid = m_shown.matcher.validate(); !valid) {
         showMessage(QString::fromStdString(valid.error()), true);
+        return;
+    }
+    if (auto reachable = checkReachable(m_shown, m_frameHeight); !reachable) {
+        showMessage(QString::fromStdString(reachable.error()), true);
         return;
     }
     showMessage({}, false);

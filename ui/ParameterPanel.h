@@ -50,6 +50,8 @@ public:
     // With a calibration, T can also be read and entered as a distance (Z = f B / d).
     void setCalibration(const std::optional<StereoCalibration> &calibration);
     void setProfileDialogs(std::shared_ptr<ProfileDialogs> dialogs);
+    // The processed frames' height, so that a band holding no row is refused (0: not known yet).
+    void setFrameHeight(int height) { m_frameHeight = height; }
 
 public slots:
     void resetToDefaults();
@@ -89,7 +91,8 @@ private:
     void editThresholdMetres(double metres);
     void showValues();
     void showMetres();
-    // Emits the shown settings when the matcher accepts them; shows why not otherwise.
+    // Emits the shown settings when they can work (the matcher accepts them, T is reachable, the
+    // band holds a row); shows why not otherwise, and the last good settings stay in force.
     void accept();
     void showMessage(const QString &message, bool error);
 
@@ -98,6 +101,7 @@ private:
     std::optional<StereoCalibration> m_calibration;
     std::shared_ptr<ProfileDialogs> m_dialogs;
     bool m_filling = false;
+    int m_frameHeight = 0;
 
     std::vector<Row> m_rows;
     QScrollArea *m_scroll = nullptr;

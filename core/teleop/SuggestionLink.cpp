@@ -71,6 +71,30 @@ void SuggestionLink::feed(const FrameResult &frame, double latencyMs)
     emit stateChanged(m_state);
 }
 
+void SuggestionLink::switchMethod(const FrameResult &redecided)
+{
+    const FrameReport &r = redecided.report;
+    m_state.method = r.parameters.method;
+    if (m_state.sequence < 0) {
+        emit stateChanged(m_state);
+        return; // nothing was told yet: the next fresh result says it
+    }
+    m_stabilizer.reset();
+    m_state.raw = r.decision.suggestion;
+    m_state.held = m_stabilizer.update(r.decision.suggestion, redecided.captureTimestampUs / 1000);
+    if (m_stream && !m_state.stopped) {
+        SuggestionMessage m;
+        m.sequence = r.frame;
+        m.timestampUs = redecided.captureTimestampUs;
+        m.suggestion = std::string(toString(*m_state.held));
+        m.raw = m.suggestion;
+        m.method = std::string(toString(r.parameters.method));
+        m.windows = r.decision.summaries;
+        send(m);
+    }
+    emit stateChanged(m_state);
+}
+
 void SuggestionLink::reset()
 {
     m_stabilizer.reset();

@@ -65,6 +65,10 @@ public:
     void feed(const FrameResult &frame, double latencyMs);
     // Another source: the hysteresis starts over and the watchdog counts from now.
     void reset();
+    // The operator chose another method and the last frame was decided again with it: its
+    // outcome is held at once (the hysteresis damps the camera, not the operator). It is not a
+    // fresh result: the watchdog's clock and a stop stay as they are.
+    void switchMethod(const FrameResult &redecided);
     const TeleopState &state() const { return m_state; }
 
 signals:

@@ -75,6 +75,26 @@ private slots:
         QVERIFY(link.state().held == Direction::Right);
     }
 
+    // SPEC/issue: switching method shows that method's outcome at once, even with a hold.
+    void aMethodSwitchIsHeldAtOnce()
+    {
+        SuggestionLink link;
+        link.setOptions(TeleopOptions{StabilizerOptions{3, 0}, 0});
+        link.feed(frameSuggesting(0, Direction::Forward, 0), 5.0);
+        link.feed(frameSuggesting(1, Direction::Forward, 100), 5.0);
+        QVERIFY(link.state().held == Direction::Forward);
+        FrameResult redecided = frameSuggesting(1, Direction::Left, 100);
+        redecided.report.parameters.method = DecisionMethod::Threshold;
+        link.switchMethod(redecided);
+        QVERIFY(link.state().held == Direction::Left);
+        QVERIFY(link.state().raw == Direction::Left);
+        QVERIFY(link.state().method == DecisionMethod::Threshold);
+        QCOMPARE(link.state().sequence, 1); // not a fresh frame
+        // The next fresh results go through the hysteresis again.
+        link.feed(frameSuggesting(2, Direction::Right, 200), 5.0);
+        QVERIFY(link.state().held == Direction::Left);
+    }
+
     void theWatchdogStopsAndRecovers()
     {
         SuggestionLink link;

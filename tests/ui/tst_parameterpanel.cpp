@@ -271,13 +271,15 @@ private slots:
         QTest::addColumn<QString>("key");
         QTest::addColumn<double>("value");
         QTest::addColumn<double>("expected");
-        QTest::newRow("T 5000 gives 1024") << "threshold" << 5000.0 << 1024.0;
-        QTest::newRow("T -3 gives 0") << "threshold" << -3.0 << 0.0;
-        QTest::newRow("r 1.5 gives 1") << "rate" << 1.5 << 1.0;
-        QTest::newRow("r -0.2 gives 0") << "rate" << -0.2 << 0.0;
-        QTest::newRow("disparities 5000 give 1024") << "num-disparities" << 5000.0 << 1024.0;
-        QTest::newRow("minimum disparity -5000 gives -1024") << "min-disparity" << -5000.0 << -1024.0;
-        QTest::newRow("pre-filter cap 99 gives 63") << "pre-filter-cap" << 99.0 << 63.0;
+        QTest::addColumn<bool>("works"); // false: clamped, then refused as unreachable (SPEC 4a)
+        QTest::newRow("T 5000 gives 1024, beyond any search range") << "threshold" << 5000.0 << 1024.0 << false;
+        QTest::newRow("T -3 gives 0") << "threshold" << -3.0 << 0.0 << true;
+        QTest::newRow("r 1.5 gives 1") << "rate" << 1.5 << 1.0 << true;
+        QTest::newRow("r -0.2 gives 0") << "rate" << -0.2 << 0.0 << true;
+        QTest::newRow("disparities 5000 give 1024") << "num-disparities" << 5000.0 << 1024.0 << true;
+        QTest::newRow("minimum disparity -5000 gives -1024, a range below T")
+            << "min-disparity" << -5000.0 << -1024.0 << false;
+        QTest::newRow("pre-filter cap 99 gives 63") << "pre-filter-cap" << 99.0 << 63.0 << true;
     }
 
     void clampsToTheTableRange()
@@ -285,6 +287,7 @@ private slots:
         QFETCH(QString, key);
         QFETCH(double, value);
         QFETCH(double, expected);
+        QFETCH(bool, works);
         ParameterPanel panel;
         Emitted emitted(panel);
         if (auto *real = panel.findChild<QDoubleSpinBox *>(key)) {
@@ -294,6 +297,11 @@ private slots:
             auto *integer = panel.findChild<QSpinBox *>(key);
             integer->setValue(static_cast<int>(value));
             QCOMPARE(integer->value(), static_cast<int>(expected));
+        }
+        if (!works) {
+            QVERIFY(emitted.values.empty());
+            QVERIFY(panel.findChild<QLabel *>("message")->text().contains(QLatin1String("can never be exceeded")));
+            return;
         }
         QCOMPARE(numberOf(panel.settings(), key.toLatin1().constData()), expected);
         QCOMPARE(emitted.values.size(), std::size_t(1));
@@ -319,6 +327,9 @@ private slots:
         QFETCH(int, value);
         QFETCH(int, expected);
         ParameterPanel panel;
+        Settings low;
+        low.decision.threshold = 10.0; // reachable by the smallest search ranges here
+        panel.setSettings(low);
         Emitted emitted(panel);
         auto *spin = panel.findChild<QSpinBox *>(key);
         spin->setValue(value);
@@ -345,6 +356,9 @@ private slots:
         QFETCH(int, minimum);
         QFETCH(int, step);
         ParameterPanel panel;
+        Settings low;
+        low.decision.threshold = 10.0;
+        panel.setSettings(low);
         auto *spin = panel.findChild<QSpinBox *>(key);
         QCOMPARE(spin->minimum(), minimum);
         QCOMPARE(spin->singleStep(), step);
@@ -412,6 +426,43 @@ private slots:
         QTest::addColumn<QString>("message");
         QTest::newRow("bm with a 3 px block") << "bm" << "block-size" << 3 << "--block-size: 3 is too small";
         QTest::newRow("sgbm with P2 below P1") << "sgbm" << "p2" << 100 << "--p2: 100 must be greater";
+    }
+
+    // SPEC 4a: a change that would make T unreachable or the band empty is refused with the
+    // command line's message, and the last good settings stay in force.
+    void refusesSettingsThatCannotWork_data()
+    {
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("T at the largest disparity") << "threshold" << 255.0 << "--threshold: T = 255 px can never be exceeded";
+        QTest::newRow("a search range that ends below T") << "num-disparities" << 64.0 << "T must be below 63 px";
+        QTest::newRow("a band of no row") << "band-bottom" << 0.501 << "holds no row of the 480-row";
+    }
+
+    void refusesSettingsThatCannotWork()
+    {
+        QFETCH(QString, key);
+        QFETCH(double, value);
+        QFETCH(QString, message);
+        ParameterPanel panel;
+        Settings s;
+        s.decision.band = Band{0.5, 1.0};
+        panel.setSettings(s);
+        panel.setFrameHeight(480);
+        panel.show();
+        Emitted emitted(panel);
+        auto *label = panel.findChild<QLabel *>("message");
+        if (key == "threshold")
+            panel.findChild<QDoubleSpinBox *>("threshold")->setValue(value);
+        else if (key == "num-disparities")
+            panel.findChild<QSpinBox *>("num-disparities")->setValue(int(value));
+        else
+            panel.findChild<QDoubleSpinBox *>("band-bottom")->setValue(value);
+        QVERIFY(emitted.values.empty());
+        QVERIFY(!label->isHidden());
+        QVERIFY2(label->text().contains(message), qPrintable(label->text()));
+        QVERIFY(sameSettings(panel.settings(), s)); // the last good settings
     }
 
     void refusesAnInvalidCombination()
@@ -491,9 +542,10 @@ private slots:
         QVERIFY2(qAbs(metres->value() - fB / 200.0) < 0.005, qPrintable(QString::number(metres->value())));
         QCOMPARE(emitted.values.size(), std::size_t(2));
 
-        // A distance nearer than the largest T allows gives that T.
+        // A distance nearer than the search range reaches is refused; 200 px stays in force.
         metres->setValue(0.01);
-        QCOMPARE(panel.settings().decision.threshold, 1024.0);
+        QCOMPARE(panel.settings().decision.threshold, 200.0);
+        QVERIFY(panel.findChild<QLabel *>("message")->text().contains(QLatin1String("can never be exceeded")));
 
         panel.setCalibration(std::nullopt);
         QVERIFY(metres->isHidden());
