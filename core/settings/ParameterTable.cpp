@@ -191,7 +191,7 @@ std::vector<ParameterSpec> makeTable()
                            "largest blob of disparity treated as noise and removed (0: off)",
                            [](Settings &s) -> auto & { return s.matcher.speckleWindowSize; }));
     t.push_back(integerRow("speckle-range", "Speckle range", "stereo", 0, 1024, "px",
-                           "largest disparity step inside one connected blob",
+                           "largest disparity step inside one connected blob, in pixels for every matcher",
                            [](Settings &s) -> auto & { return s.matcher.speckleRange; }));
     t.push_back(integerRow("disp12-max-diff", "Left-right check", "stereo", -1, 1024, "px",
                            "largest left-right disparity difference kept (-1: no check)",

@@ -48,6 +48,7 @@ MatcherParameters MatcherParameters::defaultsFor(MatcherKind kind)
         p.blockSize = 3;
         p.preFilterCap = 63;
         p.uniquenessRatio = 10;
+        p.speckleRange = 32; // the sample's too: blobs of one surface span more for sgbm
     }
     return p;
 }

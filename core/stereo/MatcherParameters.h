@@ -37,7 +37,7 @@ struct MatcherParameters {
     int textureThreshold = 10;
     int uniquenessRatio = 15;
     int speckleWindowSize = 100;
-    int speckleRange = 32;
+    int speckleRange = 2; // pixels, for every matcher (OpenCV: "1 or 2 is good enough")
     int disp12MaxDiff = 1;
     int p1 = 0; // SGBM smoothness penalties; 0: 8 and 32 x channels x blockSize^2
     int p2 = 0;

@@ -76,7 +76,7 @@ void StereoMatcher::applyToOpenCv(int channels)
     m_bm->setTextureThreshold(p.textureThreshold);
     m_bm->setUniquenessRatio(p.uniquenessRatio);
     m_bm->setSpeckleWindowSize(p.speckleWindowSize);
-    m_bm->setSpeckleRange(p.speckleRange);
+    m_bm->setSpeckleRange(16 * p.speckleRange); // StereoBM reads 1/16 px; ours is pixels for every matcher
     m_bm->setDisp12MaxDiff(p.disp12MaxDiff);
 
     m_sgbmChannels = channels;
@@ -86,7 +86,7 @@ void StereoMatcher::applyToOpenCv(int channels)
     m_sgbm->setPreFilterCap(p.preFilterCap);
     m_sgbm->setUniquenessRatio(p.uniquenessRatio);
     m_sgbm->setSpeckleWindowSize(p.speckleWindowSize);
-    m_sgbm->setSpeckleRange(p.speckleRange);
+    m_sgbm->setSpeckleRange(p.speckleRange); // StereoSGBM multiplies by 16 itself
     m_sgbm->setDisp12MaxDiff(p.disp12MaxDiff);
     m_sgbm->setP1(p.effectiveP1(channels));
     m_sgbm->setP2(p.effectiveP2(channels));

@@ -19,7 +19,7 @@ inline cv::Ptr<cv::StereoBM> makeBareStereoBM(const MatcherParameters &p)
     bm->setTextureThreshold(p.textureThreshold);
     bm->setUniquenessRatio(p.uniquenessRatio);
     bm->setSpeckleWindowSize(p.speckleWindowSize);
-    bm->setSpeckleRange(p.speckleRange);
+    bm->setSpeckleRange(16 * p.speckleRange); // our pixels in StereoBM's 1/16 px
     bm->setDisp12MaxDiff(p.disp12MaxDiff);
     return bm;
 }

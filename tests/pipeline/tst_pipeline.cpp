@@ -85,6 +85,7 @@ Settings smallSearch()
     Settings s;
     s.matcher.range.numDisparities = 32;
     s.matcher.blockSize = 9;
+    s.decision.threshold = 25.0; // reachable (below the largest disparity, 31) and above the scene's 20
     return s;
 }
 

@@ -42,7 +42,7 @@ MatcherParameters openCvSampleSettings(MatcherKind kind, int numDisparities)
     p.textureThreshold = 10;
     p.uniquenessRatio = kind == MatcherKind::BlockMatching ? 15 : 10;
     p.speckleWindowSize = 100;
-    p.speckleRange = 32;
+    p.speckleRange = kind == MatcherKind::BlockMatching ? 2 : 32; // the sample's 32: 1/16 px for BM, px for SGBM
     p.disp12MaxDiff = 1;
     return p;
 }
