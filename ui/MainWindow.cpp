@@ -30,6 +30,7 @@
 #include <QScreen>
 #include <QHBoxLayout>
 #include <QJsonDocument>
+#include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
 #include <QShortcut>
@@ -129,7 +130,20 @@ void MainWindow::buildViews()
     m_splitter->addWidget(m_referenceView);
     m_splitter->addWidget(disparityBox);
     m_splitter->setChildrenCollapsible(false);
-    setCentralWidget(m_splitter);
+
+    // A map that makes no sense is said above the views, never left to look like free space.
+    m_mapWarning = new QLabel(this);
+    m_mapWarning->setObjectName(QStringLiteral("mapWarning"));
+    m_mapWarning->setWordWrap(true);
+    m_mapWarning->setStyleSheet(QStringLiteral("background: #b00020; color: white; font-weight: bold; padding: 4px;"));
+    m_mapWarning->hide();
+    auto *central = new QWidget(this);
+    auto *column = new QVBoxLayout(central);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    column->addWidget(m_mapWarning);
+    column->addWidget(m_splitter, 1);
+    setCentralWidget(central);
 
     for (WindowOverlayView *view : {m_referenceView, m_disparityView}) {
         connect(view, &WindowOverlayView::cursorMoved, this, [this](QPoint pixel) {
@@ -504,6 +518,14 @@ void MainWindow::render()
                                                             : QImage());
     m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
     m_windowStats->setReport(report);
+    const QStringList warnings = [&] {
+        QStringList list;
+        for (const std::string &w : report.warnings)
+            list << qs(w);
+        return list;
+    }();
+    m_mapWarning->setText(warnings.join(QLatin1Char('\n')));
+    m_mapWarning->setVisible(!warnings.isEmpty());
     m_parameters->setFrameHeight(report.decision.stats.height);
     m_histogram->setHistograms(computeWindowHistograms(frame.disparity, report.decision.stats, report.parameters.maxDisparity),
                                report.parameters.maxDisparity, report.parameters.threshold);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+class QLabel;
 class QSplitter;
 
 namespace stereoavoid {
@@ -102,6 +103,7 @@ private:
     QString m_sourceDescription;
 
     QSplitter *m_splitter = nullptr;
+    QLabel *m_mapWarning = nullptr;
     WindowOverlayView *m_referenceView = nullptr;
     WindowOverlayView *m_disparityView = nullptr;
     ColorBar *m_colorBar = nullptr;

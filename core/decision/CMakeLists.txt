@@ -8,4 +8,5 @@ stereoavoid_add_module(decision
         Decision.h Decision.cpp
         WindowHistogram.h WindowHistogram.cpp
         NearestObstacle.h NearestObstacle.cpp
+        MapHealth.h MapHealth.cpp
     DEPENDS base disparity)

@@ -46,6 +46,10 @@ QJsonObject toJson(const FrameReport &report)
     for (const auto &[stage, ms] : report.timingsMs)
         timings.insert(text(stage), ms);
 
+    QJsonArray warnings;
+    for (const std::string &w : report.warnings)
+        warnings.append(text(w));
+
     const DecisionParameters &p = report.parameters;
     QJsonObject object{
         {"frame", static_cast<qint64>(report.frame)},
@@ -64,6 +68,7 @@ QJsonObject toJson(const FrameReport &report)
                                   {"multi", text(toString(d.multi))}}},
         {"decision", text(toString(report.decision.suggestion))},
         {"timing_ms", timings},
+        {"warnings", warnings},
         {"blind_columns", stats.blindColumns},
     };
     if (report.calibration) {

@@ -21,6 +21,7 @@ struct FrameReport {
     FrameDecision decision;
     std::vector<std::pair<std::string, double>> timingsMs; // stage name, milliseconds
     std::optional<StereoCalibration> calibration;          // distances beside pixels when known
+    std::vector<std::string> warnings;                     // a map that makes no sense, and why
 };
 
 // The SPEC's JSON object (section 5). A mean that is not a number (policy exclude with no valid

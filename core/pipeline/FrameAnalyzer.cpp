@@ -52,7 +52,9 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     result.report.source = pair.origin;
     result.report.calibration = m_processor.calibration();
     result.report.timingsMs = {{"rectify", frame->rectifyMs}, {"match", frame->matchMs}};
-    return decideAgain(result, m_settings.decisionParameters());
+    result = decideAgain(result, m_settings.decisionParameters());
+    result.report.warnings = m_health.update(result.report.decision.stats);
+    return result;
 }
 
 FrameResult FrameAnalyzer::decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const

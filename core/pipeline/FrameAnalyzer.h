@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/decision/MapHealth.h"
 #include "core/io/FrameReport.h"
 #include "core/settings/Settings.h"
 #include "core/stereo/StereoProcessor.h"
@@ -36,10 +37,13 @@ public:
     // The decision step alone, on a result's disparity map: for tuning T, r, method, band and
     // policy without a new frame.
     FrameResult decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const;
+    // Another source: a poor map of the old one says nothing about the new one.
+    void resetHealth() { m_health.reset(); }
 
 private:
     Settings m_settings;
     StereoProcessor m_processor;
+    MapHealth m_health;
 };
 
 } // namespace stereoavoid

@@ -80,6 +80,7 @@ void Pipeline::setSource(std::unique_ptr<FrameSource> source)
     {
         const std::lock_guard lock(m_mutex);
         m_source = std::move(shared);
+        m_sourceChanged = true;
     }
     if (m_frames.tryTake())
         --m_inFlight;
@@ -241,6 +242,9 @@ void Pipeline::processLoop(std::stop_token stop)
             }
             if (m_calibrationChanged)
                 analyzer.setCalibration(m_calibration);
+            if (m_sourceChanged)
+                analyzer.resetHealth();
+            m_sourceChanged = false;
             redecide = m_decisionChanged && !m_settingsChanged && m_lastFrame.has_value();
             // Paused, a matcher change has no next frame to show in: match the last one again.
             rematch = m_settingsChanged && m_paused && m_lastJob.has_value();

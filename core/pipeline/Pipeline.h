@@ -109,6 +109,7 @@ private:
     bool m_settingsChanged = false;
     bool m_decisionChanged = false;
     bool m_calibrationChanged = false;
+    bool m_sourceChanged = false;
     std::optional<FrameResult> m_lastFrame; // for decision-only changes
     std::optional<Job> m_lastJob;           // for matcher changes while paused
 

@@ -273,6 +273,29 @@ private slots:
         }
     }
 
+    // Swapped cameras give an almost empty map: never read as free. Every method stops (no
+    // window is known) and, after a few frames in a row, the likely causes are named.
+    void swappedCamerasAreNamed()
+    {
+        const QString swapped = m_dir.filePath(QStringLiteral("swapped"));
+        QVERIFY(QDir().mkpath(swapped));
+        QVERIFY(QFile::copy(kBumblebee + "chair01_right.jpg", swapped + "/chair01_left.jpg"));
+        QVERIFY(QFile::copy(kBumblebee + "chair01_left.jpg", swapped + "/chair01_right.jpg"));
+        const Run r = run({"--headless", "--source", "dir:" + swapped, "--loop", "--frames", "4", "--fps", "0",
+                           "--calibration", kBumblebee + "stereo.yaml"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 4);
+        for (int i = 0; i < 4; ++i) {
+            const QJsonObject o = QJsonDocument::fromJson(lines[i]).object();
+            QCOMPARE(o["decision"].toString(), QStringLiteral("stop"));
+            const QJsonArray warnings = o["warnings"].toArray();
+            QCOMPARE(warnings.size(), i < 2 ? 0 : 1);
+            if (!warnings.isEmpty())
+                QVERIFY2(warnings[0].toString().contains(QLatin1String("cameras swapped")), lines[i].constData());
+        }
+    }
+
     void thresholdInMetres()
     {
         const Run r = run({"--headless", "--left", kBumblebee + "wall01_left.jpg", "--right", kBumblebee + "wall01_right.jpg",

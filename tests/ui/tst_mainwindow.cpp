@@ -7,6 +7,7 @@
 #include "ui/WindowOverlayView.h"
 
 #include <QAction>
+#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QRegularExpression>
@@ -124,6 +125,30 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() == paused + 1, 5000);
         QTest::keyClick(&window, Qt::Key_Space); // play again
         QVERIFY(!pipeline.isPaused());
+        pipeline.stop();
+    }
+
+    // Swapped cameras: the window says so above the views, and the suggestion is stop.
+    void aMapThatMakesNoSenseIsSaid()
+    {
+        QTemporaryDir swapped;
+        const QString pairs = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
+        QVERIFY(QFile::copy(pairs + "wall01_right.jpg", swapped.filePath("wall01_left.jpg")));
+        QVERIFY(QFile::copy(pairs + "wall01_left.jpg", swapped.filePath("wall01_right.jpg")));
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        auto *warning = window.findChild<QLabel *>(QStringLiteral("mapWarning"));
+        QVERIFY(warning && warning->isHidden());
+        SourceChoice folder;
+        folder.spec = QStringLiteral("dir:") + swapped.path();
+        folder.loop = true;
+        folder.framesPerSecond = 0.0;
+        QVERIFY(window.openSource(folder));
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 4, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(!warning->isHidden(), 5000);
+        QVERIFY2(warning->text().contains(QLatin1String("cameras swapped")), qPrintable(warning->text()));
+        QVERIFY(window.suggestionWidget()->suggestion() == Direction::Stop);
         pipeline.stop();
     }
 
