@@ -1,6 +1,7 @@
 # The operator interface: widgets on top of the core library. QImage and QPixmap live here only.
 add_library(stereoavoid_ui STATIC
     DirectionStyle.h DirectionStyle.cpp
+    WindowStyle.h WindowStyle.cpp
     ImageConversion.h ImageConversion.cpp
     SweepPlot.h SweepPlot.cpp
     SuggestionWidget.h SuggestionWidget.cpp

@@ -113,6 +113,16 @@ void DisparityHistogram::paintEvent(QPaintEvent *)
         if (m_threshold >= 0.0 && m_threshold <= m_maxDisparity) {
             const double x = std::round(xOfDisparity(m_threshold));
             painter.fillRect(QRectF(x - 1.0, plot.top(), 2.0, plot.height()), thresholdColor());
+        } else if (std::isfinite(m_threshold)) {
+            // T outside the plotted range still shows: a dashed edge pointing to where it is.
+            const bool beyond = m_threshold > m_maxDisparity;
+            const double x = beyond ? plot.right() - 1.0 : plot.left() + 1.0;
+            QPen dashed(thresholdColor(), 2.0, Qt::DashLine);
+            painter.setPen(dashed);
+            painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+            const QString label = beyond ? tr("T %1 \u25B8").arg(m_threshold, 0, 'f', 0) : tr("\u25C2 T %1").arg(m_threshold, 0, 'f', 0);
+            const QRectF box(plot.left() + 3, plot.bottom() - metrics.height() - 1, plot.width() - 6, metrics.height());
+            painter.drawText(box, (beyond ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignVCenter, label);
         }
 
         colours.drawFrame(painter, plot);

@@ -1,6 +1,7 @@
 #include "ui/FractionBar.h"
 
 #include "ui/DirectionStyle.h"
+#include "ui/WindowStyle.h"
 
 #include <QPainter>
 
@@ -67,7 +68,8 @@ void FractionBar::paintEvent(QPaintEvent *)
     if (known) {
         QRectF filled = bar;
         filled.setWidth(bar.width() * clampUnit(m_fraction));
-        painter.fillRect(filled, blocked() ? blockedColor() : goColor());
+        // Disabled (the window is unknown, SPEC 4a): its fraction neither lets it go nor blocks it.
+        painter.fillRect(filled, !isEnabled() ? unknownWindowColor() : blocked() ? blockedColor() : goColor());
     }
 
     // The mark at r, two pixels wide so that it stays visible on the fill.

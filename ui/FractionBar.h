@@ -7,7 +7,8 @@ namespace stereoavoid {
 
 // A window's fraction of pixels above T as a horizontal bar, with a vertical mark at the rate
 // r. The whole bar takes one colour that tells the outcome at a glance: green while the
-// fraction is below r (the window goes, SPEC section 4), red at or above r (blocked).
+// fraction is below r (the window goes, SPEC section 4), red at or above r (blocked), grey while
+// disabled (an unknown window, SPEC 4a).
 class FractionBar : public QWidget
 {
     Q_OBJECT

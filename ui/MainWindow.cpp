@@ -126,7 +126,9 @@ void MainWindow::buildViews()
     row->addWidget(m_disparityView, 1);
     row->addWidget(m_colorBar);
 
-    m_splitter = new QSplitter(Qt::Horizontal, this);
+    // Stacked until the window's size says side by side fits (resizeEvent): so the window's
+    // minimum fits a 1024 px screen.
+    m_splitter = new QSplitter(Qt::Vertical, this);
     m_splitter->addWidget(m_referenceView);
     m_splitter->addWidget(disparityBox);
     m_splitter->setChildrenCollapsible(false);

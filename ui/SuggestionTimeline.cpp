@@ -184,7 +184,8 @@ void SuggestionTimeline::paintEvent(QPaintEvent *)
             const QString symbol = directionSymbol(direction);
             if (segment.width() >= symbolMetrics.horizontalAdvance(symbol) + 8.0) {
                 painter.setFont(symbolFont);
-                painter.setPen(QColor(20, 20, 20));
+                // Dark on the light colours, white on stop's dark purple.
+                painter.setPen(directionColor(direction).lightness() < 110 ? QColor(Qt::white) : QColor(20, 20, 20));
                 painter.drawText(segment, Qt::AlignCenter, symbol);
             }
         }

@@ -12,7 +12,8 @@ namespace stereoavoid {
 // The last seconds of suggestions of every method, one row each (mean, threshold, multi), so
 // that hesitation shows: each change of direction starts a new segment with a thin gap, and
 // left and right (one colour in DirectionStyle) are told apart by their arrow where a segment
-// is wide enough. Each sample fills the time since the previous one, so the newest suggestion
+// is wide enough; stop (nothing known in any window) has its own colour and square. The strip
+// holds the outcomes only: which window was unknown is in the views and the statistics. Each sample fills the time since the previous one, so the newest suggestion
 // is at "now" (the right edge) at once. Time is that of the newest sample, not the wall clock:
 // a paused or replayed source keeps its picture.
 class SuggestionTimeline : public QWidget

@@ -77,7 +77,7 @@ void paintStopSymbol(QPainter &painter, const QRectF &box)
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(QPen(Qt::white, side * 0.03));
-    painter.setBrush(QColor(200, 20, 20));
+    painter.setBrush(stopSignColor());
     painter.drawPolygon(octagon);
     QFont font = painter.font();
     font.setBold(true);
@@ -87,6 +87,10 @@ void paintStopSymbol(QPainter &painter, const QRectF &box)
     painter.drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QStringLiteral("STOP"));
     painter.restore();
 }
+
+QColor stopSignColor() { return QColor(200, 20, 20); }
+
+QString decidedStopReason() { return QObject::tr("nothing is known in any window"); }
 
 SuggestionWidget::SuggestionWidget(QWidget *parent)
     : QWidget(parent)
@@ -120,6 +124,11 @@ Direction SuggestionWidget::shownSuggestion() const
     return m_teleop.held.value_or(suggestion());
 }
 
+bool SuggestionWidget::showsStopSign() const
+{
+    return m_teleop.stopped || (m_available && shownSuggestion() == Direction::Stop);
+}
+
 QString SuggestionWidget::caption() const
 {
     if (m_teleop.stopped)
@@ -127,6 +136,8 @@ QString SuggestionWidget::caption() const
     if (!m_available)
         return m_why;
     const Direction shown = shownSuggestion();
+    if (shown == Direction::Stop && suggestion() == Direction::Stop)
+        return tr("STOP: %1").arg(decidedStopReason());
     if (shown != suggestion())
         return tr("%1 (held; now %2)").arg(directionLabel(shown), directionLabel(suggestion()).toLower());
     return directionLabel(shown);
@@ -147,8 +158,8 @@ void SuggestionWidget::paintEvent(QPaintEvent *)
 
     const Direction d = shownSuggestion();
     QColor color = m_available ? directionColor(d) : palette().color(QPalette::Disabled, QPalette::WindowText);
-    if (m_teleop.stopped) {
-        color = QColor(200, 20, 20);
+    if (showsStopSign()) {
+        color = stopSignColor();
         paintStopSymbol(painter, symbolBox);
     } else if (m_available) {
         paintDirectionSymbol(painter, symbolBox, d, color);

@@ -3,6 +3,8 @@
 #include "core/decision/Decision.h"
 #include "core/teleop/SuggestionLink.h"
 
+#include <QColor>
+#include <QString>
 #include <QWidget>
 
 namespace stereoavoid {
@@ -10,7 +12,8 @@ namespace stereoavoid {
 // The suggestion, large and unmistakable: an arrow or the turn-around sign in its colour, the
 // words under it, and the outcome of every method side by side with the selected one framed.
 // With hysteresis the large symbol is the held suggestion (what the robot is told) and the raw
-// one is named under it while they differ; a watchdog stop replaces both with a stop sign.
+// one is named under it while they differ. A stop, from the watchdog or from the decision itself
+// (nothing known in any window, SPEC 4a), shows the one stop sign with its reason.
 class SuggestionWidget : public QWidget
 {
     Q_OBJECT
@@ -27,6 +30,8 @@ public:
     // What the large symbol shows: the held suggestion when there is one, else the raw.
     Direction shownSuggestion() const;
     bool isStopped() const { return m_teleop.stopped; }
+    // The stop sign is painted: the watchdog fired, or the shown suggestion is stop.
+    bool showsStopSign() const;
     // The words under the symbol, as painted.
     QString caption() const;
     bool isAvailable() const { return m_available; }
@@ -46,7 +51,11 @@ private:
 
 // Draws the symbol of a direction centred in `box`.
 void paintDirectionSymbol(QPainter &painter, const QRectF &box, Direction direction, const QColor &color);
-// A red octagon with STOP in it, centred in `box`.
+// A red octagon with STOP in it, centred in `box`: the one stop sign, whatever the reason.
 void paintStopSymbol(QPainter &painter, const QRectF &box);
+// The colour of the words beside the stop sign.
+QColor stopSignColor();
+// Why a decision says stop (SPEC 4a); the watchdog gives its own reason.
+QString decidedStopReason();
 
 } // namespace stereoavoid

@@ -5,6 +5,7 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <array>
 
 namespace stereoavoid {
 
@@ -51,7 +52,9 @@ QImage renderSweepPlot(const std::vector<SweepCount> &counts, const QString &tit
     p.drawText(QRect(-100, -10, 200, 20), Qt::AlignCenter, QStringLiteral("frames"));
     p.restore();
 
-    const std::array<Direction, 4> order{Direction::Forward, Direction::Left, Direction::Right, Direction::Rotate};
+    // Stop last: it sits on top of the bar, where a sweep of min-known shows it grow.
+    const std::array<Direction, kDirectionCount> order{Direction::Forward, Direction::Left, Direction::Right,
+                                                       Direction::Rotate, Direction::Stop};
     const double slot = counts.empty() ? 0.0 : double(plot.width()) / double(counts.size());
     const double barWidth = std::max(2.0, slot * 0.7);
     for (std::size_t i = 0; i < counts.size(); ++i) {

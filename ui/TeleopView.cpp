@@ -2,6 +2,7 @@
 
 #include "ui/DirectionStyle.h"
 #include "ui/SuggestionWidget.h"
+#include "ui/WindowStyle.h"
 
 #include <QFontMetricsF>
 #include <QKeyEvent>
@@ -71,15 +72,34 @@ void TeleopView::clear(const QString &why)
     update();
 }
 
-QString TeleopView::suggestionText() const
+std::optional<Direction> TeleopView::shownDirection() const
 {
     if (m_teleop.stopped)
-        return tr("STOP");
+        return Direction::Stop;
     if (m_teleop.held)
-        return directionLabel(*m_teleop.held);
+        return m_teleop.held;
     if (m_report)
-        return directionLabel(m_report->decision.suggestion);
-    return m_why;
+        return m_report->decision.suggestion;
+    return std::nullopt;
+}
+
+QString TeleopView::suggestionText() const
+{
+    const std::optional<Direction> shown = shownDirection();
+    return shown ? directionLabel(*shown) : m_why;
+}
+
+QString TeleopView::stopReason() const
+{
+    if (m_teleop.stopped)
+        return m_teleop.reason;
+    if (shownDirection() != Direction::Stop)
+        return {};
+    // A held stop whose raw suggestion has moved on says so in the details instead.
+    const std::optional<Direction> raw = m_teleop.raw ? m_teleop.raw
+                                         : m_report ? std::optional<Direction>(m_report->decision.suggestion)
+                                                    : std::nullopt;
+    return raw == Direction::Stop ? decidedStopReason() : QString();
 }
 
 QString TeleopView::distanceText() const
@@ -137,6 +157,11 @@ void TeleopView::paintEvent(QPaintEvent *)
         for (int k = 0; k < kWindowCount; ++k) {
             const WindowStats &w = stats.windows[static_cast<std::size_t>(k)];
             const QRectF box(target.left() + w.x * sx, top, w.width * sx, bottom - top);
+            if (m_report->decision.summaries[static_cast<std::size_t>(k)].unknown) {
+                // Not seen: neither green nor the alarm, whatever the nearest obstacle says.
+                paintUnknownWindow(painter, box, box.adjusted(1.5, 1.5, -1.5, -1.5));
+                continue;
+            }
             const bool centre = k == CenterWindow;
             const QColor colour = centre ? (obstacleAhead() ? kAlarm : QColor(90, 200, 120)) : QColor(255, 255, 255, 110);
             painter.setPen(QPen(colour, centre ? 3.0 : 1.5));
@@ -164,24 +189,23 @@ void TeleopView::paintEvent(QPaintEvent *)
     const QRectF symbolBox(column.left(), column.top(), column.width(), column.height() - captionHeight - detailsHeight);
     const QRectF captionBox(column.left(), symbolBox.bottom(), column.width(), captionHeight);
     const QRectF detailsBox(column.left(), captionBox.bottom(), column.width(), detailsHeight);
-    const bool known = m_teleop.stopped || m_teleop.held || m_report;
+    const std::optional<Direction> shown = shownDirection();
     QColor colour = kDim;
-    if (m_teleop.stopped) {
-        paintStopSymbol(painter, symbolBox);
+    if (shown == Direction::Stop) {
+        paintStopSymbol(painter, symbolBox); // the one stop sign, whether the watchdog or the decision stops
         colour = kAlarm;
-    } else if (known) {
-        const Direction shown = m_teleop.held.value_or(m_report->decision.suggestion);
-        colour = directionColor(shown);
-        paintDirectionSymbol(painter, symbolBox, shown, colour);
+    } else if (shown) {
+        colour = directionColor(*shown);
+        paintDirectionSymbol(painter, symbolBox, *shown, colour);
     }
     painter.setPen(colour);
     painter.setFont(sizedFont(font(), captionHeight * 0.55, true));
-    painter.drawText(captionBox, Qt::AlignCenter, known ? suggestionText() : QString());
+    painter.drawText(captionBox, Qt::AlignCenter, shown ? suggestionText() : QString());
 
     QStringList details;
-    if (m_teleop.stopped)
-        details << m_teleop.reason;
-    else if (m_teleop.held && m_teleop.raw && *m_teleop.raw != *m_teleop.held)
+    if (const QString reason = stopReason(); !reason.isEmpty())
+        details << reason;
+    if (!m_teleop.stopped && m_teleop.held && m_teleop.raw && *m_teleop.raw != *m_teleop.held)
         details << tr("now %1, held until it persists").arg(directionLabel(*m_teleop.raw).toLower());
     if (m_report)
         details << tr("%1 method, frame %2").arg(QLatin1String(toString(m_report->parameters.method).data()))

@@ -11,8 +11,9 @@
 namespace stereoavoid {
 
 // The operator's driving display, meant for full screen: the reference image with the three
-// windows, the suggestion the robot is told (or STOP and why), the raw one while a hold keeps
-// them apart, and the distance to the nearest obstacle in the centre window (metres with a
+// windows (an unknown one hatched grey, SPEC 4a), the suggestion the robot is told (or STOP and
+// why: the watchdog, or nothing known in any window), the raw one while a hold keeps them apart,
+// and the distance to the nearest obstacle in the centre window (metres with a
 // calibration, disparity without). Esc leaves it; F11 toggles full screen.
 class TeleopView : public QWidget
 {
@@ -33,6 +34,8 @@ public:
     // The texts as painted.
     QString suggestionText() const;
     QString distanceText() const;
+    // Why the stop sign is up; empty while it is not.
+    QString stopReason() const;
     // The centre window holds something nearer than T.
     bool obstacleAhead() const;
     QSize sizeHint() const override { return {960, 600}; }
@@ -42,6 +45,9 @@ protected:
     void keyPressEvent(QKeyEvent *event) override;
 
 private:
+    // What the robot is told, the stop of the watchdog included; none before the first result.
+    std::optional<Direction> shownDirection() const;
+
     QImage m_reference;
     std::optional<FrameReport> m_report;
     std::optional<double> m_nearestDisparity;

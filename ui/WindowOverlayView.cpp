@@ -1,13 +1,16 @@
 #include "ui/WindowOverlayView.h"
 
 #include "ui/DirectionStyle.h"
+#include "ui/WindowStyle.h"
 
 #include <QPainter>
 #include <QMouseEvent>
 #include <QPaintEvent>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace stereoavoid {
 
@@ -132,22 +135,64 @@ void WindowOverlayView::paintEvent(QPaintEvent *)
         painter.fillRect(QRectF(0, top, blindColumns, bottom - top), hatch);
     }
 
-    const Direction suggestion = m_report->decision.suggestion;
-    for (int k = 0; k < kWindowCount; ++k) {
-        const WindowStats &w = stats.windows[k];
-        const bool chosen = directionOfWindowIndex(k) == suggestion;
-        QPen pen(chosen ? directionColor(suggestion) : QColor(255, 255, 255, 200), chosen ? 3.0 : 1.5);
-        pen.setCosmetic(true);
-        painter.setPen(pen);
-        painter.setBrush(Qt::NoBrush);
-        painter.drawRect(QRectF(w.x + 0.5, top + 0.5, w.width - 1.0, bottom - top - 1.0));
-    }
+    drawWindows(painter);
 
     // Labels in widget pixels so that text keeps its size at any zoom.
     painter.resetTransform();
     drawTitle(painter);
-    if (!m_showStatistics)
-        return;
+    if (m_showStatistics)
+        drawLabels(painter, transform);
+}
+
+void WindowOverlayView::drawWindows(QPainter &painter)
+{
+    const FrameStats &stats = m_report->decision.stats;
+    const int top = stats.rows.top;
+    const int bottom = stats.rows.bottom;
+    const Direction suggestion = m_report->decision.suggestion;
+    // Unknown first, the chosen one last: its thick outline stays whole where neighbours touch.
+    // Stop and rotate choose no window; an unknown window is never chosen, whatever the report says.
+    std::array<int, kWindowCount> order{LeftWindow, CenterWindow, RightWindow};
+    const auto rank = [&](int k) {
+        if (m_report->decision.summaries[k].unknown)
+            return 0;
+        return directionOfWindowIndex(k) == suggestion ? 2 : 1;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank(a) < rank(b); });
+    for (int k : order) {
+        const WindowStats &w = stats.windows[k];
+        const QRectF outline(w.x + 0.5, top + 0.5, w.width - 1.0, bottom - top - 1.0);
+        painter.setBrush(Qt::NoBrush);
+        if (rank(k) == 0) {
+            paintUnknownWindow(painter, QRectF(w.x, top, w.width, bottom - top), outline);
+            continue;
+        }
+        const bool chosen = rank(k) == 2;
+        QPen pen(chosen ? directionColor(suggestion) : QColor(255, 255, 255, 200), chosen ? 3.0 : 1.5);
+        pen.setCosmetic(true);
+        painter.setPen(pen);
+        painter.drawRect(outline);
+    }
+}
+
+QStringList WindowOverlayView::windowLabel(int window) const
+{
+    if (!m_report || window < 0 || window >= kWindowCount)
+        return {};
+    const WindowSummary &s = m_report->decision.summaries[window];
+    const QString name = QString::fromLatin1(windowName(window).data());
+    const QString above = QStringLiteral("> T %1 %").arg(100.0 * s.fraction, 0, 'f', 1);
+    if (s.unknown)
+        return {name + QStringLiteral("  unknown (q ") + knownShareText(s.known) + QLatin1Char(')'), above};
+    // An infinite mean (policy exclude, nothing valid) is not "unknown" in the sense of SPEC 4a.
+    const QString mean = std::isfinite(s.mean) ? QString::number(s.mean, 'f', 1) + QStringLiteral(" px")
+                                               : QStringLiteral("none valid");
+    return {name + QStringLiteral("  ") + mean, above};
+}
+
+void WindowOverlayView::drawLabels(QPainter &painter, const QTransform &transform)
+{
+    const FrameStats &stats = m_report->decision.stats;
     QFont font = painter.font();
     font.setBold(true);
     painter.setFont(font);
@@ -155,20 +200,24 @@ void WindowOverlayView::paintEvent(QPaintEvent *)
     for (int k = 0; k < kWindowCount; ++k) {
         const WindowStats &w = stats.windows[k];
         const WindowSummary &s = m_report->decision.summaries[k];
-        const QRectF box = transform.mapRect(QRectF(w.x, top, w.width, bottom - top));
-        // Two short lines that fit a narrow window: the mean and the fraction above T.
-        const QString mean = std::isfinite(s.mean) ? QString::number(s.mean, 'f', 1) + QStringLiteral(" px")
-                                                   : QStringLiteral("unknown");
-        const QStringList lines{QString::fromLatin1(windowName(k).data()) + QStringLiteral("  ") + mean,
-                                QStringLiteral("> T %1 %").arg(100.0 * s.fraction, 0, 'f', 1)};
-        const QString label = lines.join(QLatin1Char('\n'));
-        const double textWidth = std::max(metrics.horizontalAdvance(lines[0]), metrics.horizontalAdvance(lines[1]));
-        if (textWidth + 12 > box.width())
-            continue; // too small to be read: the statistics panel has the numbers
-        const QRectF textBox(box.left() + 6, box.top() + 6, textWidth + 2, metrics.height() * 2 + 2);
-        painter.fillRect(textBox.adjusted(-3, -2, 3, 2), QColor(0, 0, 0, 150));
-        painter.setPen(Qt::white);
-        painter.drawText(textBox, Qt::AlignLeft | Qt::AlignTop, label);
+        const QRectF box = transform.mapRect(QRectF(w.x, stats.rows.top, w.width, stats.rows.count()));
+        // Two short lines that fit a narrow window; an unknown one falls back to fewer words,
+        // since the hatch alone does not say how little was matched.
+        std::vector<QStringList> candidates{windowLabel(k)};
+        if (s.unknown)
+            candidates.push_back({QStringLiteral("unknown"), QStringLiteral("q ") + knownShareText(s.known)});
+        for (const QStringList &lines : candidates) {
+            double textWidth = 0.0;
+            for (const QString &line : lines)
+                textWidth = std::max<double>(textWidth, metrics.horizontalAdvance(line));
+            if (textWidth + 12 > box.width())
+                continue; // too small to be read: the statistics panel has the numbers
+            const QRectF textBox(box.left() + 6, box.top() + 6, textWidth + 2, metrics.height() * double(lines.size()) + 2);
+            painter.fillRect(textBox.adjusted(-3, -2, 3, 2), QColor(0, 0, 0, 150));
+            painter.setPen(s.unknown ? unknownWindowColor().lighter(125) : QColor(Qt::white));
+            painter.drawText(textBox, Qt::AlignLeft | Qt::AlignTop, lines.join(QLatin1Char('\n')));
+            break;
+        }
     }
 }
 

@@ -12,7 +12,8 @@
 namespace stereoavoid {
 
 // Paints an image with the three decision windows over it (boundaries, labels, the blind band,
-// pixels above T), under one image-to-widget transform.
+// pixels above T), under one image-to-widget transform. A window the matcher could not see
+// (unknown, SPEC 4a) is hatched grey with a dashed outline and is never drawn as the chosen one.
 class WindowOverlayView : public QWidget
 {
     Q_OBJECT
@@ -26,6 +27,10 @@ public:
     void setShowStatistics(bool show); // per-window labels: mean, count above T
     // The shared cursor, in image pixels; (-1, -1) hides it.
     void setCursorPosition(QPoint imagePixel);
+
+    // The label of window k as painted when it fits: its name and mean (or "unknown (q 12 %)"),
+    // and the share above T. Empty without a report.
+    QStringList windowLabel(int window) const;
 
     // Image pixel -> widget pixel, as used for painting.
     QTransform imageToWidget() const;
@@ -42,6 +47,8 @@ protected:
 
 private:
     void drawTitle(QPainter &painter);
+    void drawWindows(QPainter &painter);
+    void drawLabels(QPainter &painter, const QTransform &transform);
 
     QString m_title;
     bool m_showStatistics = true;

@@ -1,6 +1,7 @@
 #include "ui/WindowStatsPanel.h"
 
 #include "ui/FractionBar.h"
+#include "ui/WindowStyle.h"
 
 #include <QGridLayout>
 #include <QLabel>
@@ -19,26 +20,68 @@ WindowStatsPanel::WindowStatsPanel(QWidget *parent)
     for (int r = 0; r < rows.size(); ++r)
         grid->addWidget(new QLabel(rows[r], this), r + 1, 0);
     for (int k = 0; k < kWindowCount; ++k) {
-        auto *title = new QLabel(QStringLiteral("<b>%1</b>").arg(QLatin1String(windowName(k).data())), this);
-        title->setAlignment(Qt::AlignCenter);
-        grid->addWidget(title, 0, k + 1);
         Column &c = m_columns[static_cast<std::size_t>(k)];
+        c.title = new QLabel(this);
+        c.title->setAlignment(Qt::AlignCenter);
+        grid->addWidget(c.title, 0, k + 1);
         c.mean = new QLabel(QStringLiteral("-"), this);
         c.above = new QLabel(QStringLiteral("-"), this);
         c.fraction = new FractionBar(this);
         c.valid = new QLabel(QStringLiteral("-"), this);
         const QString key = QLatin1String(windowName(k).data());
+        c.title->setObjectName(key + QStringLiteral("Title"));
         c.mean->setObjectName(key + QStringLiteral("Mean"));
         c.above->setObjectName(key + QStringLiteral("Above"));
         c.fraction->setObjectName(key + QStringLiteral("Fraction"));
         c.valid->setObjectName(key + QStringLiteral("Valid"));
         for (QLabel *label : {c.mean, c.above, c.valid})
             label->setAlignment(Qt::AlignCenter);
+        // Room for two lines from the start (a distance under the mean, the blind share under
+        // the valid one): the panel's height never jumps, and a window grabbed before its layout
+        // has caught up (the screenshot mode) shows them whole.
+        for (QLabel *label : {c.mean, c.valid})
+            label->setMinimumHeight(2 * label->fontMetrics().lineSpacing());
         grid->addWidget(c.mean, 1, k + 1);
         grid->addWidget(c.above, 2, k + 1);
         grid->addWidget(c.fraction, 3, k + 1);
         grid->addWidget(c.valid, 4, k + 1);
         grid->setColumnStretch(k + 1, 1);
+        setTitle(k, std::nullopt, 0.0);
+    }
+}
+
+void WindowStatsPanel::setTitle(int window, std::optional<WindowSummary> summary, double minKnown)
+{
+    Column &column = m_columns[static_cast<std::size_t>(window)];
+    QLabel *title = column.title;
+    // The unknown look of the views: a grey title over a greyed column. Set on a change only: a
+    // style sheet is parsed again at every call.
+    const bool unknown = summary && summary->unknown;
+    if (column.unknown != unknown) {
+        column.unknown = unknown;
+        title->setStyleSheet(unknown ? QStringLiteral("QLabel { background: %1; color: black; border-radius: 3px; }")
+                                           .arg(unknownWindowColor().name())
+                                     : QString());
+    }
+    // Two lines always, the name and the known share, so that the panel keeps its height when a
+    // window turns unknown; small, so that "unknown 24 %" is no wider than "100 % blind" below it.
+    const QString name = QLatin1String(windowName(window).data());
+    if (!summary) {
+        title->setText(QStringLiteral("<b>%1</b><br><small>-</small>").arg(name));
+        return;
+    }
+    const QString share = knownShareText(summary->known);
+    const QString minimum = QString::number(100.0 * minKnown, 'g', 3) + QStringLiteral(" %");
+    if (unknown) {
+        title->setText(QStringLiteral("<b>%1</b><br><small>%2</small>").arg(name, tr("unknown %1").arg(share)));
+        title->setToolTip(tr("<p>Known share q %1, below min-known %2: the matcher saw too little of this window. "
+                             "It is never chosen, and when all three are unknown every method says stop.</p>")
+                              .arg(share, minimum));
+    } else {
+        title->setText(QStringLiteral("<b>%1</b><br><small>%2</small>").arg(name, tr("known %1").arg(share)));
+        title->setToolTip(tr("<p>Known share q %1 (min-known %2): the part of the window the matcher matched, "
+                             "floor pixels left out.</p>")
+                              .arg(share, minimum));
     }
 }
 
@@ -48,7 +91,8 @@ void WindowStatsPanel::setReport(const FrameReport &report)
         const WindowStats &w = report.decision.stats.windows[static_cast<std::size_t>(k)];
         const WindowSummary &s = report.decision.summaries[static_cast<std::size_t>(k)];
         Column &c = m_columns[static_cast<std::size_t>(k)];
-        QString mean = std::isfinite(s.mean) ? QStringLiteral("%1 px").arg(s.mean, 0, 'f', 1) : tr("unknown");
+        // An infinite mean (policy exclude, nothing valid) is not "unknown" in the sense of SPEC 4a.
+        QString mean = std::isfinite(s.mean) ? QStringLiteral("%1 px").arg(s.mean, 0, 'f', 1) : tr("none valid");
         if (report.calibration && std::isfinite(s.mean) && s.mean > 0)
             mean += QStringLiteral("\n%1 m").arg(report.calibration->depthOf(s.mean), 0, 'f', 2);
         c.mean->setText(mean);
@@ -59,6 +103,10 @@ void WindowStatsPanel::setReport(const FrameReport &report)
         if (w.blind > 0)
             valid += tr("\n%1 % blind").arg(100.0 * double(w.blind) / pixels, 0, 'f', 0);
         c.valid->setText(valid);
+        setTitle(k, s, report.parameters.minKnown);
+        // Greyed, not hidden: the numbers still tell why, but no decision method reads them.
+        for (QWidget *cell : std::initializer_list<QWidget *>{c.mean, c.above, c.fraction, c.valid})
+            cell->setEnabled(!s.unknown);
     }
 }
 

@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <array>
+#include <optional>
 
 class QLabel;
 
@@ -12,8 +13,10 @@ namespace stereoavoid {
 
 class FractionBar;
 
-// Per window: mean disparity (and distance), pixels above T, their fraction against r, and how
-// much of the window has a disparity at all (and how much lies in the blind band).
+// Per window: mean disparity (and distance), pixels above T, their fraction against r, how
+// much of the window has a disparity at all (and how much lies in the blind band); under each
+// window's name its known share q (SPEC 4a). An unknown window's title says so and its column is
+// greyed: no decision method reads its numbers.
 class WindowStatsPanel : public QWidget
 {
     Q_OBJECT
@@ -24,11 +27,15 @@ public:
     void setReport(const FrameReport &report);
 
 private:
+    void setTitle(int window, std::optional<WindowSummary> summary, double minKnown);
+
     struct Column {
+        QLabel *title = nullptr;
         QLabel *mean = nullptr;
         QLabel *above = nullptr;
         FractionBar *fraction = nullptr;
         QLabel *valid = nullptr;
+        bool unknown = false; // as the title shows it
     };
     std::array<Column, kWindowCount> m_columns{};
 };

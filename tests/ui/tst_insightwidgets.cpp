@@ -1,5 +1,6 @@
 // The small painted widgets around the disparity view, checked on grab() pixels: the fraction
-// bar, the colour bar, the per-window histograms and the suggestion timeline.
+// bar, the colour bar, the per-window histograms, the suggestion timeline, the statistics table
+// and the sweep plot.
 #include "core/decision/Decision.h"
 #include "core/decision/WindowHistogram.h"
 #include "ui/ColorBar.h"
@@ -8,7 +9,11 @@
 #include "ui/DisparityHistogram.h"
 #include "ui/FractionBar.h"
 #include "ui/SuggestionTimeline.h"
+#include "ui/SweepPlot.h"
+#include "ui/WindowStatsPanel.h"
+#include "ui/WindowStyle.h"
 
+#include <QLabel>
 #include <QTest>
 
 #include <cmath>
@@ -316,6 +321,7 @@ private slots:
         QTest::newRow("left, left, right: one colour, split by a gap") << Direction::Left << Direction::Right;
         QTest::newRow("left, left, forward") << Direction::Left << Direction::Forward;
         QTest::newRow("forward, forward, turn around") << Direction::Forward << Direction::Rotate;
+        QTest::newRow("forward, forward, stop (nothing known)") << Direction::Forward << Direction::Stop;
     }
 
     void timelineShowsChanges()
@@ -346,6 +352,29 @@ private slots:
         // The other rows are independent: mean stayed forward all along.
         const int meanY = px(timeline.stripRect(DecisionMethod::Mean).top()) + 1;
         QVERIFY(shot.pixelColor(px(timeline.xOfTime(1500)), meanY) == directionColor(Direction::Forward));
+    }
+
+    void timelineStopHasItsOwnColourAndSign()
+    {
+        SuggestionTimeline timeline;
+        timeline.resize(500, timeline.sizeHint().height());
+        timeline.setSpan(4s);
+        for (qint64 t = 0; t <= 3000; t += 250)
+            timeline.addSample(t, multiOnly(Direction::Stop));
+        const QImage shot = timeline.grab().toImage();
+        const QRectF strip = timeline.stripRect(DecisionMethod::Multi);
+        const QColor stop = directionColor(Direction::Stop);
+        for (Direction other : {Direction::Forward, Direction::Left, Direction::Rotate})
+            QVERIFY(stop != directionColor(other));
+        QVERIFY2(shot.pixelColor(px(timeline.xOfTime(1000)), px(strip.top()) + 1) == stop,
+                 qPrintable(describe(shot.pixelColor(px(timeline.xOfTime(1000)), px(strip.top()) + 1), stop)));
+        // The square is drawn light on the dark purple, so that it can be read.
+        int light = 0;
+        for (int y = px(strip.top()) + 1; y < px(strip.bottom()); ++y) {
+            for (int x = px(timeline.xOfTime(0)) + 1; x < px(strip.right()); ++x)
+                light += shot.pixelColor(x, y).lightness() > 200;
+        }
+        QVERIFY2(light > 4, qPrintable(QString::number(light)));
     }
 
     void timelineDropsSamplesBeyondTheSpan()
@@ -405,6 +434,106 @@ private slots:
                 framed = framed || shot.pixelColor(x, y) == highlight;
             QVERIFY2(framed == (m == selected), qPrintable(QStringLiteral("row %1").arg(int(m))));
         }
+    }
+
+    // ---- WindowStatsPanel --------------------------------------------------------------------
+
+    void statisticsMarkUnknownWindows()
+    {
+        FrameReport report;
+        report.parameters.minKnown = 0.25;
+        report.decision.stats.windows = windowColumns(300);
+        for (WindowStats &w : report.decision.stats.windows) {
+            w.pixels = 12000;
+            w.valid = 12000;
+        }
+        report.decision.stats.windows[LeftWindow].valid = 1440;
+        report.decision.stats.windows[LeftWindow].blind = 9000;
+        report.decision.summaries[LeftWindow] = WindowSummary{1.5, 0.0, 0, 0.12, true};
+        report.decision.summaries[CenterWindow] = WindowSummary{40.0, 0.05, 600, 0.9, false};
+        report.decision.summaries[RightWindow] = WindowSummary{30.0, 0.0, 0, 1.0, false};
+        WindowStatsPanel panel;
+        panel.setReport(report);
+        const auto text = [&](const char *name) {
+            const auto *l = panel.findChild<QLabel *>(QString::fromLatin1(name));
+            return l ? l->text() : QStringLiteral("<no label %1>").arg(QLatin1String(name));
+        };
+        const auto enabled = [&](const char *name) {
+            const auto *w = panel.findChild<QWidget *>(QString::fromLatin1(name));
+            return w && w->isEnabled();
+        };
+        const auto disabled = [&](const char *name) {
+            const auto *w = panel.findChild<QWidget *>(QString::fromLatin1(name));
+            return w && !w->isEnabled();
+        };
+
+        QVERIFY2(text("leftTitle").contains(QLatin1String("unknown 12 %")), qPrintable(text("leftTitle")));
+        QVERIFY2(panel.findChild<QLabel *>(QStringLiteral("leftTitle"))->toolTip().contains(QLatin1String("min-known 25 %")),
+                 "the tooltip names the limit");
+        QVERIFY(disabled("leftMean")); // greyed: no method reads it
+        QVERIFY(disabled("leftFraction") && enabled("centerFraction"));
+        QCOMPARE(text("leftValid"), QStringLiteral("12 %\n75 % blind")); // still two lines
+        QVERIFY2(text("centerTitle").contains(QLatin1String("known 90 %")), qPrintable(text("centerTitle")));
+        QVERIFY2(text("rightTitle").contains(QLatin1String("known 100 %")), qPrintable(text("rightTitle")));
+        for (const char *title : {"centerTitle", "rightTitle"})
+            QVERIFY2(!text(title).contains(QLatin1String("unknown")), qPrintable(text(title)));
+        QVERIFY(enabled("centerMean"));
+
+        // The next frame sees the left window again: the marks go.
+        report.decision.summaries[LeftWindow] = WindowSummary{1.5, 0.0, 0, 0.3, false};
+        panel.setReport(report);
+        QVERIFY2(text("leftTitle").contains(QLatin1String("known 30 %")), qPrintable(text("leftTitle")));
+        QVERIFY(!text("leftTitle").contains(QLatin1String("unknown")));
+        QVERIFY(enabled("leftMean"));
+
+        // An infinite mean (exclude, nothing valid) with min-known 0 is not called unknown.
+        report.parameters.minKnown = 0.0;
+        report.decision.summaries[LeftWindow] = WindowSummary{std::numeric_limits<double>::infinity(), 1.0, 0, 0.0, false};
+        panel.setReport(report);
+        QVERIFY(!text("leftTitle").contains(QLatin1String("unknown")));
+        QVERIFY(!text("leftMean").contains(QLatin1String("unknown")));
+    }
+
+    void knownShareNeverRoundsUpToTheLimit()
+    {
+        QCOMPARE(knownShareText(0.2499), QStringLiteral("24 %"));
+        QCOMPARE(knownShareText(0.29), QStringLiteral("29 %")); // 100 * 0.29 is 28.999...
+        QCOMPARE(knownShareText(0.0), QStringLiteral("0 %"));
+        QCOMPARE(knownShareText(1.0), QStringLiteral("100 %"));
+    }
+
+    void fractionBarOfAnUnknownWindowIsGrey()
+    {
+        FractionBar bar;
+        bar.resize(200, 40);
+        bar.setValues(0.10, 0.20); // would go
+        bar.setEnabled(false);
+        const QImage shot = bar.grab().toImage();
+        const QColor fill = shot.pixelColor(px(bar.barRect().left() + 3), 4);
+        QVERIFY2(fill == unknownWindowColor(), qPrintable(describe(fill, unknownWindowColor())));
+    }
+
+    // ---- SweepPlot ---------------------------------------------------------------------------
+
+    void sweepPlotCountsStops()
+    {
+        std::vector<SweepCount> counts(2);
+        counts[0].label = "min-known=0";
+        counts[0].counts = {10, 0, 0, 0, 0};
+        counts[1].label = "min-known=0.5";
+        counts[1].counts = {2, 0, 0, 0, 8};
+        const QSize size(1000, 560);
+        const QImage plot = renderSweepPlot(counts, QStringLiteral("stops"), size);
+        const QColor stop = directionColor(Direction::Stop);
+        int inBars = 0, inLegend = 0;
+        for (int y = 0; y < size.height(); ++y) {
+            for (int x = 0; x < size.width(); ++x) {
+                if (near(plot.pixelColor(x, y), stop, 3))
+                    (x > size.width() - 170 ? inLegend : inBars) += 1;
+            }
+        }
+        QVERIFY2(inBars > 1000, qPrintable(QString::number(inBars)));     // the second bar's top
+        QVERIFY2(inLegend >= 18 * 18 - 40, qPrintable(QString::number(inLegend))); // its swatch
     }
 };
 

@@ -1,6 +1,6 @@
 // Teleoperation in the window, offscreen: the panel (stream off by default, a bad target, the
-// hold and the watchdog reaching the link), the suggestion widget's held and stop states, the
-// teleoperation view's texts, and the whole path on the bundled sample: datagrams on loopback,
+// hold and the watchdog reaching the link), the suggestion widget's held and stop states (the
+// watchdog's and the decision's, SPEC 4a), the teleoperation view's texts and unknown windows, and the whole path on the bundled sample: datagrams on loopback,
 // STOP when the operator pauses with a watchdog set, the nearest obstacle in metres.
 #include "core/decision/NearestObstacle.h"
 #include "core/pipeline/Pipeline.h"
@@ -120,6 +120,88 @@ private slots:
         const QImage shot = widget.grab().toImage();
         const QColor middle = shot.pixelColor(shot.width() / 2 - 40, shot.height() / 3);
         QVERIFY2(middle.red() > 150 && middle.green() < 80, qPrintable(middle.name()));
+    }
+
+    void aStopDecisionShowsTheStopSignWithItsReason()
+    {
+        SuggestionWidget widget;
+        widget.resize(300, 260);
+        const auto signIsUp = [&] {
+            const QImage shot = widget.grab().toImage();
+            const QColor middle = shot.pixelColor(shot.width() / 2 - 40, shot.height() / 3);
+            return middle.red() > 150 && middle.green() < 80;
+        };
+        widget.setDecisions(Decisions{Direction::Left, Direction::Left, Direction::Left}, DecisionMethod::Multi);
+        QVERIFY(!widget.showsStopSign());
+        QVERIFY(!signIsUp());
+
+        widget.setDecisions(Decisions{Direction::Stop, Direction::Stop, Direction::Stop}, DecisionMethod::Multi);
+        QVERIFY(!widget.isStopped()); // not the watchdog
+        QVERIFY(widget.showsStopSign());
+        QCOMPARE(widget.caption(), QStringLiteral("STOP: nothing is known in any window"));
+        QVERIFY(signIsUp()); // the watchdog's sign, the same pixels
+
+        // A hold keeps them apart either way; the large symbol is what the robot is told.
+        TeleopState state;
+        state.raw = Direction::Stop;
+        state.held = Direction::Forward;
+        widget.setTeleopState(state);
+        QCOMPARE(widget.caption(), QStringLiteral("FORWARD (held; now stop)"));
+        QVERIFY(!widget.showsStopSign());
+        QVERIFY(!signIsUp());
+        widget.setDecisions(Decisions{Direction::Left, Direction::Left, Direction::Left}, DecisionMethod::Multi);
+        state.raw = Direction::Left;
+        state.held = Direction::Stop;
+        widget.setTeleopState(state);
+        QCOMPARE(widget.caption(), QStringLiteral("STOP (held; now left)"));
+        QVERIFY(signIsUp());
+
+        // The watchdog's reason wins over the decision's.
+        state.stopped = true;
+        state.reason = QStringLiteral("no fresh result for 612 ms");
+        widget.setTeleopState(state);
+        QCOMPARE(widget.caption(), QStringLiteral("STOP: no fresh result for 612 ms"));
+    }
+
+    void theViewShowsAStopDecisionAndUnknownWindows()
+    {
+        TeleopView view;
+        view.resize(900, 560);
+        QImage black(300, 200, QImage::Format_Grayscale8);
+        black.fill(0);
+        // Inside the left window, away from its outline (the image spans x 12..618, y 61..465).
+        const auto litInLeftWindow = [&] {
+            const QImage shot = view.grab().toImage();
+            int lit = 0;
+            for (int y = 150; y < 400; y += 2) {
+                for (int x = 40; x < 180; x += 2)
+                    lit += shot.pixelColor(x, y).lightness() > 40;
+            }
+            return lit;
+        };
+        view.setFrame(black, reportSuggesting(Direction::Forward));
+        QCOMPARE(litInLeftWindow(), 0);
+        QVERIFY(view.stopReason().isEmpty());
+
+        FrameReport stop = reportSuggesting(Direction::Stop);
+        for (WindowSummary &s : stop.decision.summaries) {
+            s.known = 0.05;
+            s.unknown = true;
+        }
+        view.setFrame(black, stop);
+        QCOMPARE(view.suggestionText(), QStringLiteral("STOP"));
+        QCOMPARE(view.stopReason(), QStringLiteral("nothing is known in any window"));
+        QVERIFY2(litInLeftWindow() > 100, qPrintable(QString::number(litInLeftWindow()))); // hatched
+        const QImage shot = view.grab().toImage();
+        const QColor sign = shot.pixelColor(900 - 135, 560 / 3 - 80); // where the watchdog's sign is
+        QVERIFY2(sign.red() > 150 && sign.green() < 80, qPrintable(sign.name()));
+
+        // The watchdog's reason replaces it.
+        TeleopState watchdog;
+        watchdog.stopped = true;
+        watchdog.reason = QStringLiteral("no fresh result for 500 ms");
+        view.setTeleopState(watchdog);
+        QCOMPARE(view.stopReason(), QStringLiteral("no fresh result for 500 ms"));
     }
 
     void theViewSaysWhatIsAhead()

@@ -10,14 +10,51 @@ using namespace stereoavoid;
 
 namespace {
 
-FrameReport reportFor(const DisparityMap &map)
+FrameReport reportFor(const DisparityMap &map, double minKnown = DecisionParameters{}.minKnown)
 {
     FrameReport report;
+    report.parameters.minKnown = minKnown;
     report.decision = evaluate(map, report.parameters);
     return report;
 }
 
 bool isBright(QColor c) { return c.red() > 180 && c.green() > 180 && c.blue() > 180; }
+
+bool near(QColor a, QColor b, int tolerance = 30)
+{
+    return qAbs(a.red() - b.red()) <= tolerance && qAbs(a.green() - b.green()) <= tolerance
+        && qAbs(a.blue() - b.blue()) <= tolerance;
+}
+
+// 120 x 300: the left window unmatched (unknown), the center near (blocked), the right far
+// (free): multi goes right.
+DisparityMap unknownBlockedFree()
+{
+    DisparityMap map;
+    map.pixels = cv::Mat1f(120, 300, 10.0f);
+    map.pixels.colRange(0, 100).setTo(std::numeric_limits<float>::quiet_NaN());
+    map.pixels.colRange(100, 200).setTo(200.0f);
+    return map;
+}
+
+QImage filled(QColor colour)
+{
+    QImage image(300, 120, QImage::Format_RGB32);
+    image.fill(colour);
+    return image;
+}
+
+// Pixels of the image rectangle (in image pixels) that keep the colour of the image under them.
+int untouched(const QImage &shot, const QTransform &t, const QRect &area, QColor background)
+{
+    int count = 0;
+    const QRect widget = t.mapRect(area);
+    for (int y = widget.top(); y <= widget.bottom(); ++y) {
+        for (int x = widget.left(); x <= widget.right(); ++x)
+            count += shot.pixelColor(x, y) == background;
+    }
+    return count;
+}
 
 } // namespace
 
@@ -61,7 +98,7 @@ private slots:
         black.fill(Qt::black);
         WindowOverlayView view;
         view.resize(300, 120);
-        view.setFrame(black, reportFor(map));
+        view.setFrame(black, reportFor(map, 0.0)); // min-known 0: no window unknown, only the band hatched
         const QImage shot = view.grab().toImage();
         const QTransform t = view.imageToWidget();
         const auto lit = [&](int x, int y) { return shot.pixelColor(t.map(QPoint(x, y))).lightness() > 40; };
@@ -76,6 +113,92 @@ private slots:
         }
         QVERIFY2(hatchedInBand > 300, qPrintable(QString::number(hatchedInBand)));
         QVERIFY2(hatchedOutside == 0, qPrintable(QString::number(hatchedOutside)));
+    }
+
+    void unknownLooksUnlikeBlocked_data()
+    {
+        QTest::addColumn<QColor>("background");
+        QTest::newRow("black reference") << QColor(Qt::black);
+        QTest::newRow("white reference") << QColor(Qt::white);
+        QTest::newRow("mid-grey reference") << QColor(128, 128, 128);
+        QTest::newRow("disparity view, far blue") << QColor(20, 40, 200);
+    }
+
+    void unknownLooksUnlikeBlocked()
+    {
+        QFETCH(QColor, background);
+        const FrameReport report = reportFor(unknownBlockedFree());
+        QVERIFY(report.decision.summaries[LeftWindow].unknown);
+        QVERIFY(!report.decision.summaries[CenterWindow].unknown);
+        QVERIFY(report.decision.summaries[CenterWindow].fraction >= report.parameters.rate); // blocked
+        QVERIFY(report.decision.suggestion == Direction::Right);
+
+        WindowOverlayView view;
+        view.resize(600, 240);
+        view.setFrame(filled(background), report);
+        const QImage shot = view.grab().toImage();
+        const QTransform t = view.imageToWidget();
+
+        // Below the labels: the blocked window shows its image untouched, the unknown one nowhere.
+        const QRect unknownInside(5, 40, 90, 75), blockedInside(105, 40, 90, 75);
+        const int blockedArea = t.mapRect(blockedInside).width() * t.mapRect(blockedInside).height();
+        QCOMPARE(untouched(shot, t, blockedInside, background), blockedArea);
+        QCOMPARE(untouched(shot, t, unknownInside, background), 0);
+
+        // Outlines along the top edge: the blocked one solid white, the unknown one dashed, light
+        // grey on dark, on any image.
+        int light = 0, dark = 0;
+        for (int x = 20; x < 180; ++x) {
+            const QColor c = shot.pixelColor(x, 1);
+            QVERIFY2(!isBright(c), qPrintable(c.name()));
+            light += near(c, QColor(170, 170, 170), 12);
+            dark += near(c, QColor(50, 50, 50), 12);
+        }
+        QVERIFY2(light > 40 && dark > 20, qPrintable(QStringLiteral("%1 light, %2 dark").arg(light).arg(dark)));
+        for (int x = 220; x < 380; ++x)
+            QVERIFY2(isBright(shot.pixelColor(x, 1)), qPrintable(QString::number(x)));
+        // The chosen right window in the right's colour.
+        QVERIFY2(near(shot.pixelColor(401, 180), directionColor(Direction::Right)), qPrintable(shot.pixelColor(401, 180).name()));
+
+        QCOMPARE(view.windowLabel(LeftWindow).value(0), QStringLiteral("left  unknown (q 0 %)"));
+        QCOMPARE(view.windowLabel(CenterWindow).value(0), QStringLiteral("center  200.0 px"));
+        QCOMPARE(view.windowLabel(CenterWindow).value(1), QStringLiteral("> T 100.0 %"));
+    }
+
+    void anUnknownWindowIsNeverChosen()
+    {
+        // A report that names an unknown window as the suggestion (it cannot come from the
+        // decision): the outline stays the unknown one.
+        FrameReport report = reportFor(unknownBlockedFree());
+        report.decision.suggestion = Direction::Left;
+        report.decision.summaries[LeftWindow].known = 0.12;
+        WindowOverlayView view;
+        view.resize(600, 240);
+        view.setFrame(filled(Qt::black), report);
+        QImage shot = view.grab().toImage();
+        const QColor left = directionColor(Direction::Left);
+        for (int y = 0; y < shot.height(); ++y) {
+            for (int x = 0; x < 200; ++x)
+                QVERIFY2(!near(shot.pixelColor(x, y), left), qPrintable(QStringLiteral("(%1, %2)").arg(x).arg(y)));
+        }
+        QCOMPARE(view.windowLabel(LeftWindow).value(0), QStringLiteral("left  unknown (q 12 %)"));
+
+        // Nothing matched anywhere: stop, and no window is highlighted in any direction's colour.
+        DisparityMap blind;
+        blind.pixels = cv::Mat1f(120, 300, std::numeric_limits<float>::quiet_NaN());
+        report = reportFor(blind);
+        QVERIFY(report.decision.suggestion == Direction::Stop);
+        view.setFrame(filled(Qt::black), report);
+        shot = view.grab().toImage();
+        for (int y = 0; y < shot.height(); y += 2) {
+            for (int x = 0; x < shot.width(); x += 2) {
+                for (Direction d : {Direction::Forward, Direction::Left, Direction::Rotate, Direction::Stop})
+                    QVERIFY2(!near(shot.pixelColor(x, y), directionColor(d)),
+                             qPrintable(QStringLiteral("(%1, %2) is %3").arg(x).arg(y).arg(shot.pixelColor(x, y).name())));
+            }
+        }
+        for (int k = 0; k < kWindowCount; ++k)
+            QVERIFY2(view.windowLabel(k).value(0).endsWith(QLatin1String("unknown (q 0 %)")), qPrintable(view.windowLabel(k).value(0)));
     }
 
     void colourScaleIsFixedToTheSearchRange()
