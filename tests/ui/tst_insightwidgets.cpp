@@ -254,6 +254,27 @@ private slots:
         QTest::newRow("right window, last bin (clamped values)") << int(RightWindow) << 63 << true;
     }
 
+    // T beyond the plotted range (a map given with another range) still shows at the edge.
+    void histogramShowsTOutsideItsRange()
+    {
+        std::array<WindowHistogram, kWindowCount> histograms;
+        for (WindowHistogram &h : histograms) {
+            h.binWidth = 63.0 / 64;
+            h.counts.assign(64, 0);
+        }
+        DisparityHistogram view;
+        view.resize(300, 200);
+        view.setHistograms(histograms, 63.0, 120.0);
+        const QImage shot = view.grab().toImage();
+        for (int k = 0; k < kWindowCount; ++k) {
+            const QRectF plot = view.plotRect(k);
+            bool edge = false;
+            for (int y = px(plot.top()) + 2; y < px(plot.bottom()) - 2 && !edge; ++y)
+                edge = shot.pixelColor(px(plot.right()) - 1, y) == view.thresholdColor();
+            QVERIFY2(edge, qPrintable(QStringLiteral("no T at the right edge of plot %1").arg(k)));
+        }
+    }
+
     void histogramDrawsTAndSpikes()
     {
         QFETCH(int, window);
