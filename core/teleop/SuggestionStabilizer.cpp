@@ -13,6 +13,13 @@ Direction SuggestionStabilizer::update(Direction raw, std::int64_t timestampMs)
         m_candidate.reset(); // the held direction came back: the challenger starts over
         return *m_held;
     }
+    if (raw == Direction::Rotate || raw == Direction::Stop) {
+        // Fails safe: turning away from a blocked view or stopping is never delayed; only the
+        // way back to a direction is held.
+        m_held = raw;
+        m_candidate.reset();
+        return raw;
+    }
     if (!m_candidate || *m_candidate != raw) {
         m_candidate = raw;
         m_candidateFrames = 0;

@@ -9,7 +9,8 @@ namespace stereoavoid {
 
 // Hysteresis on the suggestion, to damp the hesitation the paper describes for the mean method:
 // a new direction must persist for `holdFrames` frames and for `holdMs` milliseconds before the
-// held suggestion changes to it. Zero for both: the held suggestion is the raw one.
+// held suggestion changes to it. Zero for both: the held suggestion is the raw one. A change to
+// rotate or stop is taken at once (it fails safe); a change back from them is held.
 struct StabilizerOptions {
     int holdFrames = 0;
     std::int64_t holdMs = 0;

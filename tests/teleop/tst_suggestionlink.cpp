@@ -132,27 +132,30 @@ private slots:
         QCOMPARE(link.target(), target);
 
         link.feed(frameSuggesting(7, Direction::Forward, 0), 12.5);
-        link.feed(frameSuggesting(8, Direction::Rotate, 50), 12.5);
+        link.feed(frameSuggesting(8, Direction::Left, 50), 12.5);
+        link.feed(frameSuggesting(9, Direction::Rotate, 100), 12.5);
         QSignalSpy fired(&link, &SuggestionLink::watchdogFired);
         QTRY_COMPARE_WITH_TIMEOUT(fired.count(), 1, 5000);
         QTRY_VERIFY_WITH_TIMEOUT(receiver.hasPendingDatagrams(), 2000);
         QTest::qWait(50);
         const QList<QJsonObject> got = receive(receiver);
-        QCOMPARE(got.size(), 3);
-        QCOMPARE(link.datagramsSent(), 3);
+        QCOMPARE(got.size(), 4);
+        QCOMPARE(link.datagramsSent(), 4);
         QCOMPARE(got[0]["sequence"].toInt(), 7);
         QCOMPARE(got[0]["suggestion"].toString(), QStringLiteral("forward"));
         QCOMPARE(got[0]["latency_ms"].toDouble(), 12.5);
-        // Raw and held both travel: the rotate is not held yet.
-        QCOMPARE(got[1]["raw"].toString(), QStringLiteral("rotate"));
+        // Raw and held both travel: the left is not held yet.
+        QCOMPARE(got[1]["raw"].toString(), QStringLiteral("left"));
         QCOMPARE(got[1]["suggestion"].toString(), QStringLiteral("forward"));
-        QCOMPARE(got[2]["suggestion"].toString(), QStringLiteral("stop"));
-        QVERIFY(got[2]["reason"].toString().contains(QLatin1String("no fresh result")));
-        QCOMPARE(got[2]["sequence"].toInt(), 8); // the last frame there was
+        // Turning around is sent at once, whatever the hold.
+        QCOMPARE(got[2]["suggestion"].toString(), QStringLiteral("rotate"));
+        QCOMPARE(got[3]["suggestion"].toString(), QStringLiteral("stop"));
+        QVERIFY(got[3]["reason"].toString().contains(QLatin1String("no fresh result")));
+        QCOMPARE(got[3]["sequence"].toInt(), 9); // the last frame there was
 
         link.stopStreaming();
         QVERIFY(!link.isStreaming());
-        link.feed(frameSuggesting(9, Direction::Forward, 100), 12.5);
+        link.feed(frameSuggesting(10, Direction::Forward, 150), 12.5);
         QTest::qWait(50);
         QVERIFY(!receiver.hasPendingDatagrams());
     }
