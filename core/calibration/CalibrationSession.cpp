@@ -1,7 +1,5 @@
 #include "core/calibration/CalibrationSession.h"
 
-#include "core/base/SizeText.h"
-
 #include <algorithm>
 #include <condition_variable>
 #include <deque>
@@ -19,18 +17,6 @@ bool sameView(const PairOutcome &a, const PairOutcome &b)
     for (std::size_t k = 0; k < corners.size(); ++k)
         sum += cv::norm(corners[k] - b.leftCorners[k]);
     return sum / double(corners.size()) < kSameViewShare * a.imageSize.width;
-}
-
-std::expected<CalibrationOutcome, std::string> calibrateDetections(std::vector<PairOutcome> detections,
-                                                                   const ChessboardSpec &board,
-                                                                   const std::vector<cv::Mat> &sample)
-{
-    if (boardsFound(detections) > 0)
-        return calibrateDetectedPairs(std::move(detections), board);
-    const std::string message = "no chessboard of " + sizeText(board.innerCorners)
-        + " inner corners was found in any of the " + std::to_string(detections.size()) + " pairs";
-    const std::string advice = boardSizeAdvice(sample, board.innerCorners);
-    return std::unexpected(advice.empty() ? message : message + "; " + advice);
 }
 
 // One thread running jobs in order: detections, then a calibration. Jobs check the generation

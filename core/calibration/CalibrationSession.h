@@ -147,10 +147,4 @@ private:
     std::unique_ptr<Worker> m_worker;
 };
 
-// What the session's calibration job does: calibrateDetectedPairs, unless no board of the spec
-// was found in any pair, which is an error that suggests a board size found in `sample`.
-std::expected<CalibrationOutcome, std::string> calibrateDetections(std::vector<PairOutcome> detections,
-                                                                   const ChessboardSpec &board,
-                                                                   const std::vector<cv::Mat> &sample);
-
 } // namespace stereoavoid

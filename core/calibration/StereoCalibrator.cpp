@@ -434,4 +434,16 @@ std::string boardSizeAdvice(const std::vector<cv::Mat> &images, cv::Size innerCo
     return {};
 }
 
+std::expected<CalibrationOutcome, std::string> calibrateDetections(std::vector<PairOutcome> detections,
+                                                                   const ChessboardSpec &board,
+                                                                   const std::vector<cv::Mat> &sample)
+{
+    if (boardsFound(detections) > 0)
+        return calibrateDetectedPairs(std::move(detections), board);
+    const std::string message = "no chessboard of " + sizeText(board.innerCorners)
+        + " inner corners was found in any of the " + std::to_string(detections.size()) + " pairs";
+    const std::string advice = boardSizeAdvice(sample, board.innerCorners);
+    return std::unexpected(advice.empty() ? message : message + "; " + advice);
+}
+
 } // namespace stereoavoid

@@ -74,6 +74,12 @@ std::expected<CalibrationOutcome, std::string> calibrateDetectedPairs(std::vecto
 // How many images of these pairs show the board (0 to twice the number of pairs).
 int boardsFound(const std::vector<PairOutcome> &pairs);
 
+// calibrateDetectedPairs, unless no board of the spec was found in any pair, which is an error
+// that suggests a board size found in `sample` (a few of the images).
+std::expected<CalibrationOutcome, std::string> calibrateDetections(std::vector<PairOutcome> detections,
+                                                                   const ChessboardSpec &board,
+                                                                   const std::vector<cv::Mat> &sample);
+
 // For the message when a board size matched no image: a sentence suggesting another size that is
 // found in one of these images, or empty when none is.
 std::string boardSizeAdvice(const std::vector<cv::Mat> &images, cv::Size innerCorners);

@@ -1,6 +1,5 @@
 #include "core/io/CalibrationFolder.h"
 
-#include "core/base/SizeText.h"
 #include "core/io/ImagePairReader.h"
 
 namespace stereoavoid {
@@ -29,15 +28,9 @@ std::expected<CalibrationOutcome, std::string> calibrateStereo(const std::vector
         pairs.push_back(std::move(p));
     }
 
-    if (boardsFound(pairs) == 0 && !sample.empty()) {
-        std::string message = "no chessboard of " + sizeText(board.innerCorners) + " inner corners was found in any of the "
-            + std::to_string(files.size()) + " pairs";
-        const std::string advice = boardSizeAdvice(sample, board.innerCorners);
-        if (!advice.empty())
-            message += "; " + advice;
-        return std::unexpected(message);
-    }
-    return calibrateDetectedPairs(std::move(pairs), board);
+    if (sample.empty()) // no image could be read: the calibrator's message names each file
+        return calibrateDetectedPairs(std::move(pairs), board);
+    return calibrateDetections(std::move(pairs), board, sample);
 }
 
 std::expected<CalibrationOutcome, std::string> calibrateFolder(const std::string &folder, const ChessboardSpec &board)

@@ -58,13 +58,7 @@ void SuggestionLink::feed(const FrameResult &frame, double latencyMs)
     m_state.reason.clear();
     m_state.method = r.parameters.method;
     if (m_stream) {
-        SuggestionMessage m;
-        m.sequence = r.frame;
-        m.timestampUs = frame.captureTimestampUs;
-        m.suggestion = std::string(toString(*m_state.held));
-        m.raw = std::string(toString(r.decision.suggestion));
-        m.method = std::string(toString(r.parameters.method));
-        m.windows = r.decision.summaries;
+        SuggestionMessage m = messageFor(frame);
         m.latencyMs = latencyMs;
         send(m);
     }
@@ -82,16 +76,8 @@ void SuggestionLink::switchMethod(const FrameResult &redecided)
     m_stabilizer.reset();
     m_state.raw = r.decision.suggestion;
     m_state.held = m_stabilizer.update(r.decision.suggestion, redecided.captureTimestampUs / 1000);
-    if (m_stream && !m_state.stopped) {
-        SuggestionMessage m;
-        m.sequence = r.frame;
-        m.timestampUs = redecided.captureTimestampUs;
-        m.suggestion = std::string(toString(*m_state.held));
-        m.raw = m.suggestion;
-        m.method = std::string(toString(r.parameters.method));
-        m.windows = r.decision.summaries;
-        send(m);
-    }
+    if (m_stream && !m_state.stopped)
+        send(messageFor(redecided));
     emit stateChanged(m_state);
 }
 
@@ -123,6 +109,19 @@ void SuggestionLink::checkWatchdog()
     }
     emit watchdogFired(m_state.reason);
     emit stateChanged(m_state);
+}
+
+SuggestionMessage SuggestionLink::messageFor(const FrameResult &frame) const
+{
+    const FrameReport &r = frame.report;
+    SuggestionMessage m;
+    m.sequence = r.frame;
+    m.timestampUs = frame.captureTimestampUs;
+    m.suggestion = std::string(toString(*m_state.held));
+    m.raw = std::string(toString(r.decision.suggestion));
+    m.method = std::string(toString(r.parameters.method));
+    m.windows = r.decision.summaries;
+    return m;
 }
 
 void SuggestionLink::send(const SuggestionMessage &message)

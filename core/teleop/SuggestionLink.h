@@ -78,6 +78,8 @@ signals:
 
 private:
     void checkWatchdog();
+    // The datagram of a result, with the held suggestion in force.
+    SuggestionMessage messageFor(const FrameResult &frame) const;
     void send(const SuggestionMessage &message);
 
     TeleopOptions m_options;
