@@ -3,6 +3,7 @@
 stereoavoid_add_module(teleop
     SOURCES
         SuggestionStabilizer.h SuggestionStabilizer.cpp
+        TeleopClock.h TeleopClock.cpp
         SuggestionStream.h SuggestionStream.cpp
         SuggestionLink.h SuggestionLink.cpp
     DEPENDS decision io pipeline

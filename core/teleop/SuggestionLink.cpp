@@ -1,33 +1,35 @@
 #include "core/teleop/SuggestionLink.h"
 
-#include <algorithm>
-
 namespace stereoavoid {
 
-SuggestionLink::SuggestionLink(QObject *parent) : QObject(parent)
+namespace {
+
+constexpr int kTickMs = 20; // the stop comes at most this late after its time
+const QString kOperatorStop = QStringLiteral("operator STOP");
+
+} // namespace
+
+SuggestionLink::SuggestionLink(QObject *parent, TeleopClock clock) : QObject(parent), m_clock(std::move(clock))
 {
     qRegisterMetaType<TeleopState>();
-    m_sinceResult.start();
-    connect(&m_watchdog, &QTimer::timeout, this, &SuggestionLink::checkWatchdog);
+    m_lastResultMs = m_clock.monotonicMs();
+    connect(&m_ticker, &QTimer::timeout, this, &SuggestionLink::tick);
+    m_ticker.start(kTickMs);
 }
 
-SuggestionLink::~SuggestionLink() = default;
-
-void SuggestionLink::setOptions(const TeleopOptions &options)
+SuggestionLink::~SuggestionLink()
 {
+    closeStream(); // without stateChanged: its receivers may be half destroyed
+}
+
+std::expected<void, std::string> SuggestionLink::setOptions(const TeleopOptions &options)
+{
+    if (options.staleMs < kMinStaleMs || options.staleMs > kMaxStaleMs)
+        return std::unexpected("a watchdog of " + std::to_string(options.staleMs) + " ms cannot be used; allowed: "
+                               + std::to_string(kMinStaleMs) + " to " + std::to_string(kMaxStaleMs) + " ms");
     m_options = options;
     m_stabilizer.setOptions(options.hold);
-    if (options.staleMs > 0) {
-        // A quarter of the limit: "stop" comes at most 25 % late.
-        m_watchdog.start(static_cast<int>(std::max<std::int64_t>(10, options.staleMs / 4)));
-    } else {
-        m_watchdog.stop();
-        if (m_state.stopped) {
-            m_state.stopped = false;
-            m_state.reason.clear();
-            emit stateChanged(m_state);
-        }
-    }
+    return {};
 }
 
 std::expected<void, std::string> SuggestionLink::startStreaming(const std::string &hostAndPort)
@@ -38,29 +40,49 @@ std::expected<void, std::string> SuggestionLink::startStreaming(const std::strin
     m_stream = std::move(*opened);
     m_target = hostAndPort;
     m_sent = 0;
+    m_state.lastSent.reset();
+    if (m_state.stopping())
+        sendStop(); // a new receiver learns at once that the robot must stand
+    emit stateChanged(m_state);
     return {};
 }
 
 void SuggestionLink::stopStreaming()
 {
+    if (!m_stream)
+        return;
+    closeStream();
+    emit stateChanged(m_state);
+}
+
+void SuggestionLink::closeStream()
+{
+    if (!m_stream)
+        return;
+    // The robot's last word from us is stop, never the direction it happened to be told last.
+    const QString reason = m_state.reason;
+    m_state.reason = QStringLiteral("stream closed");
+    sendStop();
+    m_state.reason = reason;
     m_stream.reset();
     m_target.clear();
+    m_state.lastSent.reset();
 }
 
 void SuggestionLink::feed(const FrameResult &frame, double latencyMs)
 {
     const FrameReport &r = frame.report;
-    m_sinceResult.restart();
+    m_lastResultMs = m_clock.monotonicMs();
     m_state.sequence = r.frame;
     m_state.raw = r.decision.suggestion;
     m_state.held = m_stabilizer.update(r.decision.suggestion, frame.captureTimestampUs / 1000);
     m_state.stopped = false;
-    m_state.reason.clear();
     m_state.method = r.parameters.method;
-    if (m_stream) {
+    m_state.reason = m_state.operatorStop ? kOperatorStop : QString();
+    if (m_stream && !m_state.operatorStop) {
         SuggestionMessage m = messageFor(frame);
         m.latencyMs = latencyMs;
-        send(m);
+        send(std::move(m));
     }
     emit stateChanged(m_state);
 }
@@ -76,39 +98,57 @@ void SuggestionLink::switchMethod(const FrameResult &redecided)
     m_stabilizer.reset();
     m_state.raw = r.decision.suggestion;
     m_state.held = m_stabilizer.update(r.decision.suggestion, redecided.captureTimestampUs / 1000);
-    if (m_stream && !m_state.stopped)
+    if (m_stream && !m_state.stopping())
         send(messageFor(redecided));
     emit stateChanged(m_state);
 }
 
 void SuggestionLink::reset()
 {
+    // A watchdog stop stays until the new source's first result: the robot stands meanwhile.
     m_stabilizer.reset();
-    m_sinceResult.restart();
+    m_lastResultMs = m_clock.monotonicMs();
     m_state.sequence = -1;
     m_state.raw.reset();
     m_state.held.reset();
-    m_state.stopped = false;
-    m_state.reason.clear();
     emit stateChanged(m_state);
 }
 
-void SuggestionLink::checkWatchdog()
+void SuggestionLink::setOperatorStop(bool latched)
 {
-    if (m_options.staleMs <= 0 || m_state.stopped || m_sinceResult.elapsed() < m_options.staleMs)
+    if (latched == m_state.operatorStop)
         return;
-    m_state.stopped = true;
-    m_state.reason = QStringLiteral("no fresh result for %1 ms").arg(m_sinceResult.elapsed());
-    if (m_stream) {
-        SuggestionMessage m;
-        m.sequence = m_state.sequence;
-        m.suggestion = "stop";
-        m.reason = m_state.reason.toStdString();
-        m.method = std::string(toString(m_state.method));
-        send(m);
+    m_state.operatorStop = latched;
+    if (latched) {
+        m_state.reason = kOperatorStop;
+        sendStop();
+    } else {
+        // The way back from stop goes through the hysteresis like any other change.
+        m_stabilizer.reset();
+        if (m_state.held)
+            m_state.held = m_stabilizer.update(Direction::Stop, 0); // a first update: no time to hold
+        m_state.reason = m_state.stopped ? m_watchdogReason : QString();
     }
-    emit watchdogFired(m_state.reason);
     emit stateChanged(m_state);
+}
+
+void SuggestionLink::tick()
+{
+    const std::int64_t now = m_clock.monotonicMs();
+    if (!m_state.stopped && now - m_lastResultMs >= m_options.staleMs) {
+        m_state.stopped = true;
+        m_watchdogReason = QStringLiteral("no fresh result for %1 ms").arg(now - m_lastResultMs);
+        if (!m_state.operatorStop)
+            m_state.reason = m_watchdogReason;
+        sendStop();
+        emit watchdogFired(m_watchdogReason);
+        emit stateChanged(m_state);
+        return;
+    }
+    if (m_stream && m_state.stopping() && now - m_lastStopMs >= kStopRepeatMs) {
+        sendStop();
+        emit stateChanged(m_state);
+    }
 }
 
 SuggestionMessage SuggestionLink::messageFor(const FrameResult &frame) const
@@ -124,12 +164,31 @@ SuggestionMessage SuggestionLink::messageFor(const FrameResult &frame) const
     return m;
 }
 
-void SuggestionLink::send(const SuggestionMessage &message)
+void SuggestionLink::sendStop()
 {
-    if (auto sent = m_stream->send(message); !sent)
+    if (!m_stream)
+        return;
+    SuggestionMessage m;
+    m.sequence = m_state.sequence;
+    m.suggestion = "stop";
+    m.reason = m_state.reason.toStdString();
+    m.method = std::string(toString(m_state.method));
+    m.hasWindows = false;
+    send(std::move(m));
+    m_lastStopMs = m_clock.monotonicMs();
+}
+
+void SuggestionLink::send(SuggestionMessage message)
+{
+    message.datagram = m_sent + 1;
+    message.sentUnixMs = m_clock.unixMs();
+    if (auto sent = m_stream->send(message); !sent) {
         emit streamError(QString::fromStdString(sent.error()));
-    else
-        ++m_sent;
+        return;
+    }
+    ++m_sent;
+    m_state.lastSent = SentDatagram{message.datagram, message.sequence, message.suggestion, message.reason,
+                                    message.sentUnixMs, m_clock.monotonicMs()};
 }
 
 } // namespace stereoavoid

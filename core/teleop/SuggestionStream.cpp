@@ -42,12 +42,16 @@ QByteArray SuggestionStream::encode(const SuggestionMessage &m)
                                    {"mean", std::isfinite(w.mean) ? QJsonValue(w.mean) : QJsonValue()}});
     }
     QJsonObject o{{"sequence", m.sequence},
-                  {"timestamp_us", static_cast<qint64>(m.timestampUs)},
+                  {"datagram", m.datagram},
+                  {"sent_ms", static_cast<qint64>(m.sentUnixMs)},
                   {"suggestion", QString::fromStdString(m.suggestion)},
-                  {"raw", QString::fromStdString(m.raw)},
-                  {"method", QString::fromStdString(m.method)},
-                  {"windows", windows},
-                  {"latency_ms", m.latencyMs}};
+                  {"method", QString::fromStdString(m.method)}};
+    if (m.hasWindows) {
+        o.insert("timestamp_us", static_cast<qint64>(m.timestampUs));
+        o.insert("raw", QString::fromStdString(m.raw));
+        o.insert("windows", windows);
+        o.insert("latency_ms", m.latencyMs);
+    }
     if (!m.reason.empty())
         o.insert("reason", QString::fromStdString(m.reason));
     return QJsonDocument(o).toJson(QJsonDocument::Compact);

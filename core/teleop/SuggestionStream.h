@@ -13,12 +13,15 @@ namespace stereoavoid {
 
 // What the robot side is told about one frame, or that there is no fresh suggestion.
 struct SuggestionMessage {
-    long long sequence = 0;
+    long long sequence = 0;        // the frame number
+    long long datagram = 0;        // grows by one with every datagram sent (1 for the first)
+    std::int64_t sentUnixMs = 0;   // when it was sent (milliseconds since the epoch)
     std::int64_t timestampUs = 0; // capture time of the frame
     std::string suggestion;        // the held suggestion, or "stop" when stale
     std::string raw;               // the selected method's outcome for this frame
     std::string method;
     std::array<WindowSummary, kWindowCount> windows{};
+    bool hasWindows = true; // a stop says nothing about the windows
     double latencyMs = 0.0;
     std::string reason; // why "stop"
 };
