@@ -9,6 +9,7 @@ stereoavoid_add_module(capture
         SideBySideVideoSource.h SideBySideVideoSource.cpp
         SessionRecorder.h SessionRecorder.cpp
         ReplaySource.h ReplaySource.cpp
+        SwappedSource.h SwappedSource.cpp
         SourceFactory.h SourceFactory.cpp
         dc1394/Dc1394Bus.h
         dc1394/LibDc1394Bus.h dc1394/LibDc1394Bus.cpp

@@ -142,6 +142,36 @@ private slots:
         QVERIFY(!source);
         QCOMPARE(source.error().kind == SourceError::Kind::BadSpec, badSpec);
         QVERIFY2(QString::fromStdString(source.error().message).contains(message), source.error().message.c_str());
+        // The check alone, opening nothing, tells a malformed spec apart the same way.
+        QCOMPARE(!checkSourceSpec(spec.toStdString()), badSpec);
+    }
+
+    // --swap-left-right for any source: the images come the other way round, the rest as it was.
+    void swappedSourceExchangesTheImages()
+    {
+        SourceOptions options;
+        options.framesPerSecond = 0.0;
+        auto straight = openSource("dir:" STEREOAVOID_TEST_DATA "/bumblebee2", options);
+        options.swapLeftRight = true;
+        auto swapped = openSource("dir:" STEREOAVOID_TEST_DATA "/bumblebee2", options);
+        QVERIFY(straight && swapped);
+        QVERIFY((*swapped)->isOpen());
+        QVERIFY(QString::fromStdString((*swapped)->description()).endsWith(QLatin1String("(left and right swapped)")));
+        for (int i = 0; i < 2; ++i) {
+            auto a = (*straight)->grab(std::chrono::milliseconds(1000));
+            auto b = (*swapped)->grab(std::chrono::milliseconds(1000));
+            QVERIFY(a && b);
+            QCOMPARE(b->sequence, i);
+            QCOMPARE(b->origin, a->origin);
+            QCOMPARE(cv::norm(a->left, b->right, cv::NORM_L1), 0.0);
+            QCOMPARE(cv::norm(a->right, b->left, cv::NORM_L1), 0.0);
+            QVERIFY(cv::norm(a->left, b->left, cv::NORM_L1) > 0.0);
+        }
+        std::vector<SourceState> states;
+        (*swapped)->setStatusListener([&](const SourceStatus &status) { states.push_back(status.state); });
+        (*swapped)->close();
+        QCOMPARE(states.size(), std::size_t(1)); // one "closed", not the inner source's as well
+        QVERIFY(states[0] == SourceState::Closed);
     }
 
     void bundledSampleLoopsWithItsCalibration()
