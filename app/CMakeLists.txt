@@ -2,6 +2,7 @@
 add_library(stereoavoid_app STATIC
     CommandLine.h CommandLine.cpp
     ExitCode.h
+    FrameOutputs.h FrameOutputs.cpp
     HeadlessRun.h HeadlessRun.cpp
     SourceEndWatch.h
     SweepOutput.h SweepOutput.cpp

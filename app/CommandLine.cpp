@@ -52,8 +52,8 @@ constexpr OptionRow kOptions[] = {
     {"loop", "", "Start a folder, video or recording again at its end."},
     {"fps", "X",
      "Playback rate of folders, videos and recordings in frames per second (0: as fast as they can be processed). "
-     "Default: a recording's own pace, a video's frame rate, 2 for the sample, as fast as possible for folders."},
-    {"swap-left-right", "", "The camera's halves the other way round (dc1394)."},
+     "Default: a recording's own pace, a video's frame rate, 4 for the sample, as fast as possible for folders."},
+    {"swap-left-right", "", "Left and right the other way round: for a camera or video wired the other way."},
     {"record", "DIR", "Record the raw pairs losslessly into DIR as a session that --source replay:DIR plays back."},
     {"left", "FILE", "Left (reference) image of a stereo pair."},
     {"right", "FILE", "Right image of a stereo pair."},
@@ -82,7 +82,8 @@ constexpr OptionRow kOptions[] = {
      "A new direction must come this many frames in a row before the suggestion changes (0: at once)."},
     {"hold-ms", "D", "A new direction must last this many milliseconds before the suggestion changes (0: at once)."},
     {"stale-ms", "X",
-     "Watchdog: with no fresh result for this many milliseconds the suggestion becomes stop, with why (0: off)."},
+     "Watchdog, always on: with no fresh result for this many milliseconds the suggestion becomes stop, with why, "
+     "and stop is sent again every 100 ms until a fresh result (50 to 10000; default 500)."},
     {"profile", "FILE",
      "Start from the settings of a profile (JSON saved by the tuning panel, or a Point Grey Triclops .cal file's "
      "stored stereo settings); options given on the command line override it."},
@@ -98,6 +99,27 @@ constexpr const char *kQtOptionsWithValue[] = {"platform", "platformpluginpath",
 constexpr const char *kQtSwitches[] = {"reverse", "widgetcount", "nograb", "dograb", "sync"};
 
 } // namespace
+
+std::expected<Settings, std::string> loadProfileOnto(const QString &path, const Settings &base)
+{
+    if (!path.endsWith(QLatin1String(".cal"), Qt::CaseInsensitive))
+        return loadProfile(path, base);
+    auto triclops = readTriclopsCalibration(path.toStdString());
+    if (!triclops)
+        return std::unexpected(triclops.error());
+    return triclopsProfile(*triclops, base, 640);
+}
+
+TeleopOptions RunOptions::teleop(TeleopOptions base) const
+{
+    if (holdFrames)
+        base.hold.holdFrames = *holdFrames;
+    if (holdMs)
+        base.hold.holdMs = *holdMs;
+    if (staleMs)
+        base.staleMs = *staleMs;
+    return base;
+}
 
 CommandLine::CommandLine()
 {
@@ -180,22 +202,25 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         return usage(QStringLiteral("unexpected argument '%1' (options start with --; see --help)")
                          .arg(m_parser.positionalArguments().constFirst()));
 
+    // Every option but --sweep names one thing: given twice, which one was meant is a guess.
+    for (const OptionRow &row : kOptions) {
+        const QString name = qs(row.name);
+        if (row.name == "sweep" || row.valueName.empty())
+            continue;
+        if (const qsizetype count = m_parser.values(name).size(); count > 1)
+            return usage(QStringLiteral("--%1 is given %2 times; give it once").arg(name).arg(count));
+    }
+
     if (given("profile")) {
         // The profile first, so that what the command line gives goes on top of it.
         const QString path = text("profile");
-        const auto loaded = [&]() -> std::expected<Settings, std::string> {
-            if (!path.endsWith(QLatin1String(".cal"), Qt::CaseInsensitive))
-                return loadProfile(path, o.settings);
-            auto triclops = readTriclopsCalibration(path.toStdString());
-            if (!triclops)
-                return std::unexpected(triclops.error());
-            return triclopsProfile(*triclops, o.settings, 640);
-        }();
+        const auto loaded = loadProfileOnto(path, o.settings);
         if (!loaded) {
             m_badInput = true;
             return usage(QString::fromStdString(loaded.error()));
         }
         o.settings = *loaded;
+        o.profileFile = path;
     }
     for (const ParameterSpec &spec : parameterTable()) {
         const QString name = qs(spec.key);
@@ -276,16 +301,26 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
         && !o.reportFile.endsWith(QLatin1String(".jsonl"), Qt::CaseInsensitive))
         return usage(QStringLiteral("--report: '%1' is neither FILE.csv nor FILE.jsonl").arg(o.reportFile));
     const bool headless = given("headless"), screenshot = given("screenshot");
+    if (screenshot && o.screenshotDir.isEmpty())
+        return usage(QStringLiteral("--screenshot needs the folder to save the pictures into"));
     if (headless && screenshot)
         return usage(QStringLiteral("--headless and --screenshot are two modes; give one"));
     if (screenshot && o.disparityFile)
         return usage(
             QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless"));
-    long long holdFrames = 0;
-    if (!wholeNumber("hold-frames", 1000, holdFrames) || !wholeNumber("hold-ms", 60000, o.holdMs)
-        || !wholeNumber("stale-ms", 60000, o.staleMs))
+    long long holdFrames = 0, holdMs = 0, staleMs = kDefaultStaleMs;
+    if (!wholeNumber("hold-frames", 1000, holdFrames) || !wholeNumber("hold-ms", 60000, holdMs)
+        || !number("stale-ms", staleMs, static_cast<long long>(kMinStaleMs), static_cast<long long>(kMaxStaleMs), "out of range",
+                   QStringLiteral("a whole number of milliseconds from %1 to %2 (the watchdog cannot be turned off)")
+                       .arg(kMinStaleMs)
+                       .arg(kMaxStaleMs)))
         return Outcome::BadUsage;
-    o.holdFrames = static_cast<int>(holdFrames);
+    if (given("hold-frames"))
+        o.holdFrames = static_cast<int>(holdFrames);
+    if (given("hold-ms"))
+        o.holdMs = holdMs;
+    if (given("stale-ms"))
+        o.staleMs = staleMs;
     o.udpTarget = text("udp");
     if (given("calibrate")) {
         o.calibrate = {text("calibrate"), text("board"), text("square").toDouble(), text("output"), text("ros-output")};

@@ -3,6 +3,7 @@
 #include "app/CalibrateRun.h"
 #include "core/settings/ParameterSweep.h"
 #include "core/settings/Settings.h"
+#include "core/teleop/SuggestionLink.h"
 
 #include <QCommandLineParser>
 #include <QString>
@@ -20,6 +21,7 @@ struct RunOptions {
     Mode mode = Mode::Gui;
     Settings settings;
     std::vector<std::string> givenParameters; // table keys set on the command line
+    std::optional<QString> profileFile;       // --profile
     std::optional<QString> disparityFile; // --disparity
     std::optional<QString> leftFile;      // --left / --right: a stereo pair
     std::optional<QString> rightFile;
@@ -35,16 +37,23 @@ struct RunOptions {
     CalibrateOptions calibrate; // --calibrate DIR --board --square --output
     QString reportFile;     // --report FILE.csv or FILE.jsonl
     QString udpTarget;             // --udp HOST:PORT
-    int holdFrames = 0;            // --hold-frames K
-    long long holdMs = 0;          // --hold-ms D
-    long long staleMs = 0;         // --stale-ms X; 0: no watchdog
+    // --hold-frames K, --hold-ms D, --stale-ms X: each only when given.
+    std::optional<int> holdFrames;
+    std::optional<long long> holdMs;
+    std::optional<long long> staleMs;
     std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
     QString saveDisparity;
     QString saveRectifiedDir;
     QString logRules;
 
     bool hasPair() const { return leftFile.has_value(); }
+    // The hold and the watchdog the command line gives, over `base` (defaults, or the last run's).
+    TeleopOptions teleop(TeleopOptions base = {}) const;
 };
+
+// A profile (JSON of the tuning panel, or a Triclops .cal) over `base`: the keys it has replace
+// those of `base`.
+std::expected<Settings, std::string> loadProfileOnto(const QString &path, const Settings &base);
 
 // The stereo-avoid command line, built from the parameter table so that option names, ranges
 // and help are the same as in profiles and the tuning panel, and from a table of its own options

@@ -1,22 +1,72 @@
 #include "app/GuiStart.h"
 
+#include "app/FrameOutputs.h"
+#include "core/capture/SourceFactory.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/settings/ParameterTable.h"
 #include "core/settings/SettingsCheck.h"
+#include "core/settings/SettingsJson.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
 #include "ui/TeleopPanel.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <memory>
+
 namespace stereoavoid {
+
+std::expected<void, StartFailure> checkForWindow(const RunOptions &options)
+{
+    if (options.disparityFile)
+        return std::unexpected(StartFailure{ExitBadUsage, "--disparity decides on a single map: use it with --headless"});
+    if (options.sourceSpec) {
+        if (auto checked = checkSourceSpec(options.sourceSpec->toStdString()); !checked)
+            return std::unexpected(StartFailure{ExitBadUsage, checked.error().message});
+    }
+    return {};
+}
+
+StartingSettings startingSettings(const RunOptions &options, const QString &lastRunJson)
+{
+    const QJsonObject last = QJsonDocument::fromJson(lastRunJson.toUtf8()).object();
+    if (last.isEmpty())
+        return {options.settings, {}}; // defaults, profile, command line: checked by the command line
+    auto restored = settingsFromJson(last);
+    if (!restored)
+        return {options.settings, QStringLiteral("the last run's settings were not used: %1").arg(QString::fromStdString(restored.error()))};
+    Settings settings = *restored;
+    if (options.profileFile) {
+        auto profiled = loadProfileOnto(*options.profileFile, settings);
+        if (!profiled) // read once already by the command line: it changed since
+            return {options.settings, QString::fromStdString(profiled.error())};
+        settings = *profiled;
+    }
+    for (const std::string &key : options.givenParameters) {
+        const ParameterSpec *spec = findParameter(key);
+        spec->write(settings, spec->read(options.settings));
+    }
+    // The last run's values may not fit what is given now (a smaller search range, a narrower band).
+    if (auto valid = settings.matcher.validate(); !valid)
+        return {options.settings, QStringLiteral("the last run's settings were not used: %1").arg(QString::fromStdString(valid.error()))};
+    if (auto reachable = checkReachable(settings, 0); !reachable && !options.thresholdMetres)
+        return {options.settings, QStringLiteral("the last run's settings were not used: %1").arg(QString::fromStdString(reachable.error()))};
+    return {settings, {}};
+}
 
 std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
                                               bool everyFrame)
 {
+    if (auto checked = checkForWindow(options); !checked)
+        return checked;
     if (options.calibrationFile && !window.loadCalibration(*options.calibrationFile))
-        return std::unexpected(StartFailure{ExitBadInput, options.calibrationFile->toStdString() + ": the calibration cannot be used"});
+        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString(), true});
 
     SourceChoice choice;
     choice.loop = options.loop;
     choice.framesPerSecond = options.framesPerSecond;
+    choice.swapLeftRight = options.swapLeftRight;
     if (everyFrame && choice.framesPerSecond < 0.0)
         choice.framesPerSecond = 0.0; // an offline run takes frames as fast as they are processed
     if (options.hasPair()) {
@@ -27,13 +77,26 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
     }
     if (everyFrame)
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
-    if (!window.openSource(choice))
-        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString()});
+    pipeline.setFrameLimit(options.frames);
+    const bool record = !options.recordDir.isEmpty();
+    if (record)
+        pipeline.pause(); // so that the recording holds the first frame
+    if (!window.openSource(choice)) {
+        pipeline.resume();
+        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString(), true});
+    }
+    if (record) {
+        auto started = pipeline.startRecording(options.recordDir);
+        pipeline.resume();
+        if (!started)
+            return std::unexpected(StartFailure{ExitBadInput, started.error()});
+        window.sourcePanel()->setRecording(true);
+        window.sourcePanel()->setMessage(QStringLiteral("recording into %1").arg(options.recordDir), false);
+    }
 
     // Given on the command line, the hold and the watchdog replace the ones the window remembers;
     // the stream starts only when asked for.
-    if (options.holdFrames > 0 || options.holdMs > 0 || options.staleMs > 0)
-        window.teleopPanel()->setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
+    window.teleopPanel()->setOptions(options.teleop(window.suggestionLink().options()));
     if (!options.udpTarget.isEmpty() && !window.teleopPanel()->startStreaming(options.udpTarget))
         return std::unexpected(StartFailure{ExitBadUsage, "--udp: " + window.teleopPanel()->lastError().toStdString()});
 
@@ -46,6 +109,27 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
             return std::unexpected(StartFailure{ExitBadUsage, reachable.error()});
         window.applySettings(s);
     }
+    return {};
+}
+
+std::expected<void, StartFailure> startOutputs(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                               std::function<void(const QString &)> writeFailed)
+{
+    auto opened = FrameOutputs::open(options, options.frames != 1 && !options.hasPair());
+    if (!opened)
+        return std::unexpected(StartFailure{ExitBadInput, opened.error()});
+    if (opened->isEmpty())
+        return {};
+    auto outputs = std::make_shared<FrameOutputs>(std::move(*opened));
+    QObject::connect(&pipeline, &Pipeline::resultReady, &window,
+                     [outputs, writeFailed = std::move(writeFailed)](const PipelineResult &result) mutable {
+                         if (result.decisionOnly || !outputs)
+                             return;
+                         if (auto written = outputs->write(result.frame); !written) {
+                             outputs.reset(); // one message, not one per frame
+                             writeFailed(QString::fromStdString(written.error()));
+                         }
+                     });
     return {};
 }
 

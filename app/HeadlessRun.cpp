@@ -1,26 +1,21 @@
 #include "app/HeadlessRun.h"
 
 #include "app/ExitCode.h"
+#include "app/FrameOutputs.h"
 #include "app/SourceEndWatch.h"
 #include "core/calibration/CalibrationReader.h"
 #include "core/decision/Decision.h"
 #include "core/disparity/DisparityReader.h"
-#include "core/disparity/DisparityWriter.h"
 #include "core/pipeline/FrameAnalyzer.h"
 #include "core/io/FrameReport.h"
 #include "core/settings/ParameterTable.h"
 #include "core/settings/SettingsCheck.h"
-#include "core/io/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
 #include "core/teleop/SuggestionLink.h"
 
-#include <QDir>
 #include <QEventLoop>
-#include <QFileInfo>
 #include <QJsonDocument>
-
-#include <opencv2/imgcodecs.hpp>
 
 namespace stereoavoid {
 
@@ -47,49 +42,6 @@ void printReport(const FrameReport &report, QTextStream &out)
 {
     out << QJsonDocument(toJson(report)).toJson(QJsonDocument::Compact) << '\n';
     out.flush();
-}
-
-std::expected<std::unique_ptr<ReportWriter>, Failure> openReport(const RunOptions &options)
-{
-    if (options.reportFile.isEmpty() || !options.sweeps.empty()) // a sweep names its own files after it
-        return std::unique_ptr<ReportWriter>();
-    auto writer = ReportWriter::open(options.reportFile.toStdString());
-    if (!writer)
-        return std::unexpected(badInput(writer.error()));
-    return std::move(*writer);
-}
-
-// PATH for a single frame; PATH with the frame number before the extension for a sequence.
-QString numberedPath(const QString &path, long long frame, bool sequence)
-{
-    if (!sequence)
-        return path;
-    const QFileInfo info(path);
-    return info.dir().filePath(QStringLiteral("%1_%2.%3")
-                                   .arg(info.completeBaseName())
-                                   .arg(frame, 6, 10, QLatin1Char('0'))
-                                   .arg(info.suffix().isEmpty() ? QStringLiteral("png") : info.suffix()));
-}
-
-std::optional<Failure> saveOutputs(const RunOptions &options, const FrameResult &result, bool sequence)
-{
-    const long long frame = result.report.frame;
-    if (!options.saveDisparity.isEmpty()) {
-        const QString path = numberedPath(options.saveDisparity, frame, sequence);
-        if (auto saved = writeDisparityPng(result.disparity, path.toStdString()); !saved)
-            return badInput(saved.error());
-    }
-    if (!options.saveRectifiedDir.isEmpty()) {
-        if (!QDir().mkpath(options.saveRectifiedDir))
-            return Failure{ExitBadInput, options.saveRectifiedDir + QStringLiteral(": cannot create the folder")};
-        const QString stem = QDir(options.saveRectifiedDir).filePath(QStringLiteral("%1").arg(frame, 6, 10, QLatin1Char('0')));
-        for (const auto &[suffix, image] : {std::pair{"_left.png", &result.reference}, std::pair{"_right.png", &result.rectifiedRight}}) {
-            const std::string path = (stem + QLatin1String(suffix)).toStdString();
-            if (!cv::imwrite(path, *image))
-                return badInput(path + ": cannot be written");
-        }
-    }
-    return std::nullopt;
 }
 
 std::expected<std::unique_ptr<SweepOutput>, Failure> openSweep(const RunOptions &options,
@@ -140,8 +92,11 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
     result.disparity = std::move(*map);
     result.report.source = path;
     result = FrameAnalyzer().decideAgain(result, parameters);
-    if (auto failed = saveOutputs(options, result, false))
-        return fail(*failed);
+    auto outputs = FrameOutputs::open(options, false);
+    if (!outputs)
+        return fail(badInput(outputs.error()));
+    if (auto written = outputs->write(result); !written)
+        return fail(badInput(written.error()));
     auto sweep = openSweep(options, plot);
     if (!sweep)
         return fail(sweep.error());
@@ -151,13 +106,6 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
         if (auto failed = finishSweep(**sweep, out))
             return fail(*failed);
         return ExitDone;
-    }
-    auto report = openReport(options);
-    if (!report)
-        return fail(report.error());
-    if (*report) {
-        if (auto written = (*report)->write(result.report); !written)
-            return fail(badInput(written.error()));
     }
     printReport(result.report, out);
     return ExitDone;
@@ -223,9 +171,9 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
             return fail(badInput(started.error()));
     }
 
-    auto report = openReport(options);
-    if (!report)
-        return fail(report.error());
+    auto outputs = FrameOutputs::open(options, options.frames != 1 && !options.hasPair());
+    if (!outputs)
+        return fail(badInput(outputs.error()));
     auto sweep = openSweep(options, plot);
     if (!sweep)
         return fail(sweep.error());
@@ -236,11 +184,13 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
         if (auto started = link.startStreaming(options.udpTarget.toStdString()); !started)
             return fail(Failure{ExitBadUsage, QStringLiteral("--udp: ") + QString::fromStdString(started.error())});
     }
-    QObject::connect(&link, &SuggestionLink::watchdogFired, &link,
-                     [&err](const QString &why) { err << "stereo-avoid: stop: " << why << Qt::endl; });
+    // Said only to a robot that listens: a run over files without a stream has nobody to stop.
+    QObject::connect(&link, &SuggestionLink::watchdogFired, &link, [&err, &link](const QString &why) {
+        if (link.isStreaming())
+            err << "stereo-avoid: stop: " << why << Qt::endl;
+    });
     QObject::connect(&link, &SuggestionLink::streamError, &link,
                      [&err](const QString &message) { err << "stereo-avoid: --udp: " << message << Qt::endl; });
-    const bool sequence = options.frames != 1 && !options.hasPair();
     QEventLoop loop;
     int exitCode = ExitDone;
     long long done = 0;
@@ -256,17 +206,13 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
             if (auto bad = checkBand(result.frame.report.parameters, result.frame.disparity.height()))
                 return finish(fail(*bad));
         }
-        if (auto failed = saveOutputs(options, result.frame, sequence))
-            return finish(fail(*failed));
+        if (auto written = outputs->write(result.frame); !written)
+            return finish(fail(badInput(written.error())));
         link.feed(result.frame, result.measurements.latencyMs);
         if (*sweep) {
             if (auto added = (*sweep)->add(result.frame); !added)
                 return finish(fail(badInput(added.error())));
         } else {
-            if (*report) {
-                if (auto written = (*report)->write(result.frame.report); !written)
-                    return finish(fail(badInput(written.error())));
-            }
             printReport(result.frame.report, out);
         }
         if (options.frames >= 0 && ++done >= options.frames)
@@ -284,7 +230,8 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     QObject::connect(&pipeline, &Pipeline::recordingStopped, &loop,
                      [&](const QString &message) { err << "stereo-avoid: " << message << Qt::endl; });
     SourceEndWatch sourceEnd(pipeline, [&] { finish(ExitDone); });
-    link.setOptions(TeleopOptions{StabilizerOptions{options.holdFrames, options.holdMs}, options.staleMs});
+    if (auto set = link.setOptions(options.teleop()); !set)
+        return fail(Failure{ExitBadUsage, QStringLiteral("--stale-ms: ") + QString::fromStdString(set.error())});
     pipeline.start();
     loop.exec();
     pipeline.stop();

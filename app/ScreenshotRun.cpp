@@ -3,7 +3,6 @@
 #include "app/ExitCode.h"
 #include "app/GuiStart.h"
 #include "app/SourceEndWatch.h"
-#include "core/io/ReportWriter.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 
@@ -33,36 +32,35 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         return ExitBadInput;
     }
 
-    std::unique_ptr<ReportWriter> report;
-    if (!options.reportFile.isEmpty()) {
-        auto opened = ReportWriter::open(options.reportFile.toStdString());
-        if (!opened) {
-            err << "stereo-avoid: " << QString::fromStdString(opened.error()) << Qt::endl;
-            return ExitBadInput;
-        }
-        report = std::move(*opened);
-    }
-
+    // Defaults, profile and command line, never the last run's settings: the same pictures on
+    // every machine.
     Pipeline pipeline;
     MainWindow window(pipeline, options.settings);
     window.setRenderEveryResult(true);
     window.resize(1280, 800); // the same picture whatever the last session's window was
-    pipeline.setFrameLimit(options.frames);
 
     auto started = startSource(window, pipeline, options, /*everyFrame*/ true);
     if (!started) {
         err << "stereo-avoid: " << QString::fromStdString(started.error().message) << Qt::endl;
         return started.error().exitCode;
     }
-    window.show();
-
     int exitCode = ExitDone;
-    long long saved = 0;
     const auto finish = [&](int code) {
         exitCode = code;
         pipeline.stop();
         QCoreApplication::exit(code);
     };
+    const auto writeFailed = [&](const QString &message) {
+        err << "stereo-avoid: " << message << Qt::endl;
+        finish(ExitBadInput);
+    };
+    if (auto outputs = startOutputs(window, pipeline, options, writeFailed); !outputs) {
+        err << "stereo-avoid: " << QString::fromStdString(outputs.error().message) << Qt::endl;
+        return outputs.error().exitCode;
+    }
+    window.show();
+
+    long long saved = 0;
     QObject::connect(&window, &MainWindow::frameShown, &window, [&](const PipelineResult &result) {
         if (result.decisionOnly || !pipeline.isRunning())
             return;
@@ -73,12 +71,6 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         if (!window.grab().save(path)) {
             err << "stereo-avoid: " << path << ": cannot be written" << Qt::endl;
             return finish(ExitBadInput);
-        }
-        if (report) {
-            if (auto written = report->write(result.frame.report); !written) {
-                err << "stereo-avoid: " << QString::fromStdString(written.error()) << Qt::endl;
-                return finish(ExitBadInput);
-            }
         }
         out << path << '\n';
         out.flush();

@@ -4,8 +4,6 @@
 #include "app/HeadlessRun.h"
 #include "app/ScreenshotRun.h"
 #include "core/base/Version.h"
-#include "core/settings/ParameterTable.h"
-#include "core/settings/SettingsJson.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 #include "ui/SweepPlot.h"
@@ -14,9 +12,8 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QGuiApplication>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QSettings>
+#include <QStatusBar>
 #include <QLoggingCategory>
 #include <QTextStream>
 
@@ -33,33 +30,33 @@ void setApplicationInfo()
     QCoreApplication::setOrganizationName(QStringLiteral("StereoAvoid"));
 }
 
-// The settings of the last session, with what the command line gives on top.
-Settings startingSettings(const RunOptions &options)
+int runGui(const RunOptions &options, QTextStream &err)
 {
-    Settings settings = options.settings;
-    const QSettings stored;
-    const QJsonObject last = QJsonDocument::fromJson(stored.value(UiSettings::kLastSettings).toString().toUtf8()).object();
-    if (auto restored = settingsFromJson(last); !last.isEmpty() && restored) {
-        settings = *restored;
-        for (const std::string &key : options.givenParameters) {
-            const ParameterSpec *spec = findParameter(key);
-            spec->write(settings, spec->read(options.settings));
-        }
-    }
-    return settings;
-}
-
-int runGui(const RunOptions &options)
-{
+    // What the command line gets wrong ends the run here, as in the other modes.
+    const auto refuse = [&err](const StartFailure &failure) {
+        err << "stereo-avoid: " << QString::fromStdString(failure.message) << Qt::endl;
+        return failure.exitCode;
+    };
+    const StartingSettings start = startingSettings(options, QSettings().value(UiSettings::kLastSettings).toString());
     Pipeline pipeline;
-    MainWindow window(pipeline, startingSettings(options));
-    window.show();
-    if (options.disparityFile) {
-        window.sourcePanel()->setMessage(QStringLiteral("--disparity decides on a single map: use it with --headless"), true);
-    } else if (auto started = startSource(window, pipeline, options, false); !started) {
-        // Reported in the window, which stays open for the operator to choose another source.
+    MainWindow window(pipeline, start.settings);
+    if (auto started = startSource(window, pipeline, options, false); !started) {
+        if (!started.error().sourceUnavailable)
+            return refuse(started.error());
+        // A source that cannot be had (no camera, a missing file) is said in the window, which
+        // stays open for the operator to choose another.
         window.sourcePanel()->setMessage(QString::fromStdString(started.error().message), true);
     }
+    // Outputs the window cannot offer again later: refused at once.
+    const auto writeFailed = [&window](const QString &message) {
+        window.sourcePanel()->setMessage(message, true);
+        window.statusBar()->showMessage(message, 10000);
+    };
+    if (auto outputs = startOutputs(window, pipeline, options, writeFailed); !outputs)
+        return refuse(outputs.error());
+    if (!start.note.isEmpty())
+        window.statusBar()->showMessage(start.note, 10000);
+    window.show();
     const int code = QCoreApplication::exec();
     pipeline.stop();
     return code;
@@ -120,9 +117,14 @@ int main(int argc, char **argv)
         setApplicationInfo();
         return runHeadless(options, out, err);
     }
+    // What the command line gets wrong for a window is said before any display is needed.
+    if (auto checked = checkForWindow(options); !checked) {
+        err << "stereo-avoid: " << QString::fromStdString(checked.error().message) << Qt::endl;
+        return checked.error().exitCode;
+    }
     QApplication app(argc, argv);
     setApplicationInfo();
     if (options.mode == RunOptions::Mode::Screenshot)
         return runScreenshots(options, out, err);
-    return runGui(options);
+    return runGui(options, err);
 }

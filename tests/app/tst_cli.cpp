@@ -8,6 +8,7 @@
 #include <QMap>
 #include <QRegularExpression>
 #include <QSet>
+#include <QSettings>
 #include <QUdpSocket>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -511,14 +512,92 @@ private slots:
             received << QJsonDocument::fromJson(datagram, &error).object();
             QCOMPARE(error.error, QJsonParseError::NoError);
         }
-        QVERIFY2(received.size() >= 3, qPrintable(QString::number(received.size())));
+        // frame 0, stop at 300 ms and again every 100 ms until frame 1, then the stream's last stop.
+        QVERIFY2(received.size() >= 5, qPrintable(QString::number(received.size())));
+        for (qsizetype i = 0; i < received.size(); ++i)
+            QCOMPARE(received[i]["datagram"].toInteger(), i + 1);
         QCOMPARE(received.first()["sequence"].toInt(), 0);
         QVERIFY(received.first()["windows"].toArray().size() == 3);
         QVERIFY(received.first().contains("raw") && received.first().contains("latency_ms"));
-        QCOMPARE(received[1]["suggestion"].toString(), QStringLiteral("stop"));
-        QVERIFY(received[1]["reason"].toString().contains(QLatin1String("no fresh result")));
-        QCOMPARE(received.last()["sequence"].toInt(), 1); // it recovers by itself
-        QVERIFY(received.last()["suggestion"].toString() != QLatin1String("stop"));
+        QVERIFY(received.first()["sent_ms"].toInteger() > 0);
+        qsizetype frame1 = -1;
+        for (qsizetype i = 1; i < received.size(); ++i) {
+            if (received[i]["suggestion"].toString() != QLatin1String("stop")) {
+                frame1 = i;
+                break;
+            }
+            QVERIFY(received[i]["reason"].toString().contains(QLatin1String("no fresh result")));
+            QCOMPARE(received[i]["sequence"].toInt(), 0);
+        }
+        QVERIFY2(frame1 >= 3, "stop is sent again while the results are stale"); // >= 2 stops in the 700 ms gap
+        QCOMPARE(received[frame1]["sequence"].toInt(), 1); // it recovers by itself
+        QCOMPARE(received.last()["suggestion"].toString(), QStringLiteral("stop"));
+        QCOMPARE(received.last()["reason"].toString(), QStringLiteral("stream closed"));
+    }
+
+    // Issue 16: the window honours the command line. Order: defaults, the last run's settings,
+    // the profile, the options; --record, --report, --save-disparity, --save-rectified and
+    // --swap-left-right do in the window what they do headless.
+    void theWindowHonoursTheCommandLine()
+    {
+        QTemporaryDir config;
+        {
+            // The last run: T 90 px, the mean method, rate 0.5, unknown pixels excluded.
+            QSettings last(config.filePath(QStringLiteral("StereoAvoid/stereo-avoid.conf")), QSettings::IniFormat);
+            last.setValue(QStringLiteral("session/settings"),
+                          QStringLiteral(R"({"format":"stereoavoid-settings","version":1,"parameters":)"
+                                         R"({"threshold":90,"method":"mean","rate":0.5,"invalid":"exclude"}})"));
+        }
+        const QString profile = m_dir.filePath(QStringLiteral("gui-profile.json"));
+        {
+            QFile f(profile);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"format":"stereoavoid-settings","version":1,"parameters":{"threshold":60,"method":"threshold"}})");
+        }
+        const QString report = m_dir.filePath(QStringLiteral("gui-report.jsonl"));
+        const QString session = m_dir.filePath(QStringLiteral("gui-session"));
+        const QString rectified = m_dir.filePath(QStringLiteral("gui-rectified"));
+        const QString disparity = m_dir.filePath(QStringLiteral("gui-disparity.png"));
+        QProcess gui;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
+        gui.setProcessEnvironment(environment);
+        gui.start(QStringLiteral(STEREOAVOID_EXECUTABLE),
+                  {"--source", "sample", "--fps", "0", "--frames", "3", "--swap-left-right", "--profile", profile,
+                   "--rate", "0.3", "--report", report, "--record", session, "--save-rectified", rectified,
+                   "--save-disparity", disparity});
+        const auto lines = [](const QString &path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? f.readAll().count('\n') : 0;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(lines(report), 3, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(lines(session + QStringLiteral("/frames.jsonl")), 3, 10000);
+        QCOMPARE(gui.state(), QProcess::Running); // the window stays open after the last frame
+        gui.kill(); // the report and the recording are whole at any moment
+        gui.waitForFinished();
+
+        QFile rows(report);
+        QVERIFY(rows.open(QIODevice::ReadOnly));
+        QJsonObject row;
+        for (const QByteArray &line : rows.readAll().split('\n')) {
+            if (line.isEmpty())
+                continue;
+            row = QJsonDocument::fromJson(line).object();
+            QCOMPARE(row["threshold"].toDouble(), 60.0);             // the profile over the last run
+            QCOMPARE(row["method"].toString(), QStringLiteral("threshold"));
+            QCOMPARE(row["rate"].toDouble(), 0.3);                   // the command line over both
+            QCOMPARE(row["invalid"].toString(), QStringLiteral("exclude")); // the last run's, left alone
+        }
+        // Swapped cameras match almost nothing: the third frame says so.
+        QVERIFY2(row["warnings"].toArray().first().toString().contains(QLatin1String("swapped")),
+                 QJsonDocument(row).toJson().constData());
+        QVERIFY(QFile::exists(rectified + QStringLiteral("/000000_left.png")));
+        QVERIFY(QFile::exists(rectified + QStringLiteral("/000002_right.png")));
+        QVERIFY(QFile::exists(m_dir.filePath(QStringLiteral("gui-disparity_000001.png"))));
+        const Run replayed = run({"--headless", "--source", "replay:" + session, "--fps", "0"});
+        QCOMPARE(replayed.exitCode, 0);
+        QCOMPARE(replayed.out.count('\n'), 3); // every frame from the first
     }
 
     void profiles()
@@ -616,6 +695,18 @@ private slots:
         QTest::newRow("negative hold") << QStringList{"--headless", "--hold-frames", "-1"} << "--hold-frames: '-1' is out of range";
         QTest::newRow("bad option without --headless needs no display")
             << QStringList{"--rate", "7"} << "--rate: 7 is out of range";
+        // SPEC 5: the watchdog cannot be turned off.
+        QTest::newRow("no watchdog") << QStringList{"--headless", "--stale-ms", "0"}
+                                     << "--stale-ms: '0' is out of range; allowed: a whole number of milliseconds from 50 to 10000";
+        QTest::newRow("a watchdog too long") << QStringList{"--headless", "--stale-ms", "10001"} << "from 50 to 10000";
+        QTest::newRow("two sources of one kind") << QStringList{"--headless", "--source", "sample", "--source", "dir:x"}
+                                                 << "--source is given 2 times; give it once";
+        // The window refuses what the command line gets wrong before it opens, as the other modes do.
+        QTest::newRow("window: a malformed source") << QStringList{"--source", "webcam"} << "is not a source; allowed";
+        QTest::newRow("window: a single map") << QStringList{"--disparity", "d.png"} << "use it with --headless";
+        QTest::newRow("screenshots: a malformed source")
+            << QStringList{"--screenshot", "/tmp/never-written", "--source", "v4l2:x"} << "needs a device number";
+        QTest::newRow("screenshots: no folder") << QStringList{"--screenshot", ""} << "--screenshot needs the folder";
     }
 
     void badUsage()
