@@ -11,7 +11,12 @@ add_library(stereoavoid_ui STATIC
     UiSettings.h
     DisparityColorizer.h DisparityColorizer.cpp
     WindowOverlayView.h WindowOverlayView.cpp
-    MainWindow.h MainWindow.cpp
+    MainWindow.h MainWindow.cpp MainWindowMenus.cpp
+    SavedWindowState.h SavedWindowState.cpp
+    ViewPair.h ViewPair.cpp
+    StopButton.h StopButton.cpp
+    OperatorKeys.h
+    FieldKeyFilter.h FieldKeyFilter.cpp
     StatusReadouts.h StatusReadouts.cpp
     AxisTicks.h
     PlotPalette.h

@@ -9,14 +9,17 @@
 #include "ui/ColorBar.h"
 #include "ui/DisparityColorizer.h"
 #include "ui/DisparityHistogram.h"
+#include "ui/FieldKeyFilter.h"
 #include "ui/ImageConversion.h"
 #include "ui/ParameterPanel.h"
+#include "ui/SavedWindowState.h"
 #include "ui/StatusReadouts.h"
+#include "ui/StopButton.h"
 #include "ui/SuggestionTimeline.h"
 #include "ui/SuggestionWidget.h"
 #include "ui/TeleopPanel.h"
 #include "ui/TeleopView.h"
-#include "ui/UiSettings.h"
+#include "ui/ViewPair.h"
 #include "ui/WindowOverlayView.h"
 #include "ui/WindowStatsPanel.h"
 
@@ -25,16 +28,11 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QHBoxLayout>
 #include <QJsonDocument>
 #include <QLabel>
-#include <QMenuBar>
-#include <QSettings>
-#include <QShortcut>
-#include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -75,6 +73,7 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     , m_settings(settings)
 {
     setWindowTitle(tr("StereoAvoid"));
+    m_fieldKeys = new FieldKeyFilter(this);
     buildViews();
     buildDocks();
     buildMenusAndShortcuts();
@@ -86,9 +85,12 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     connect(&m_pipeline, &Pipeline::resultReady, this, &MainWindow::onResult);
     connect(&m_link, &SuggestionLink::stateChanged, this, [this](const TeleopState &state) {
         m_suggestion->setTeleopState(state);
+        m_stopButton->setLatched(state.operatorStop);
         if (m_teleopView)
             m_teleopView->setTeleopState(state);
     });
+    connect(m_stopButton, &StopButton::stopRequested, m_stopAction, &QAction::trigger);
+    connect(m_stopButton, &StopButton::releaseRequested, m_releaseAction, &QAction::trigger);
     connect(&m_pipeline, &Pipeline::sourceStatusChanged, m_sourcePanel, &SourcePanel::setStatus);
     connect(&m_pipeline, &Pipeline::errorOccurred, this, [this](const QString &message) {
         m_sourcePanel->setMessage(message, true);
@@ -110,41 +112,40 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildViews()
 {
-    m_referenceView = new WindowOverlayView(this);
-    m_referenceView->setObjectName(QStringLiteral("referenceView"));
+    // The two views at one scale, the colour bar outside both; stacked or side by side, whichever
+    // shows the images larger until the operator chooses.
+    m_views = new ViewPair(this);
+    m_referenceView = m_views->referenceView();
     m_referenceView->setTitle(tr("Reference (left, rectified)"));
     m_referenceView->setShowStatistics(false);
-    m_disparityView = new WindowOverlayView(this);
-    m_disparityView->setObjectName(QStringLiteral("disparityView"));
+    m_disparityView = m_views->disparityView();
     m_disparityView->setTitle(tr("Disparity"));
-    m_colorBar = new ColorBar(this);
-    m_colorBar->setObjectName(QStringLiteral("colorBar"));
+    m_colorBar = m_views->colorBar();
+    connect(m_views, &ViewPair::stackedChanged, this, [this](bool stacked) {
+        if (m_stackAction)
+            m_stackAction->setChecked(stacked);
+    });
 
-    auto *disparityBox = new QWidget(this);
-    auto *row = new QHBoxLayout(disparityBox);
-    row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(m_disparityView, 1);
-    row->addWidget(m_colorBar);
-
-    // Stacked until the window's size says side by side fits (resizeEvent): so the window's
-    // minimum fits a 1024 px screen.
-    m_splitter = new QSplitter(Qt::Vertical, this);
-    m_splitter->addWidget(m_referenceView);
-    m_splitter->addWidget(disparityBox);
-    m_splitter->setChildrenCollapsible(false);
-
-    // A map that makes no sense is said above the views, never left to look like free space.
+    // The top row: a map that makes no sense is said there, never left to look like free space;
+    // the operator's STOP is always there, in the central widget, which no dock can cover or hide.
     m_mapWarning = new QLabel(this);
     m_mapWarning->setObjectName(QStringLiteral("mapWarning"));
     m_mapWarning->setWordWrap(true);
     m_mapWarning->setStyleSheet(QStringLiteral("background: #b00020; color: white; font-weight: bold; padding: 4px;"));
     m_mapWarning->hide();
+    m_stopButton = new StopButton(this);
+    auto *top = new QHBoxLayout;
+    top->setContentsMargins(0, 2, 2, 2);
+    top->setSpacing(6);
+    top->addWidget(m_mapWarning, 1);
+    top->addStretch(0);
+    top->addWidget(m_stopButton, 0, Qt::AlignRight | Qt::AlignVCenter);
     auto *central = new QWidget(this);
     auto *column = new QVBoxLayout(central);
     column->setContentsMargins(0, 0, 0, 0);
     column->setSpacing(0);
-    column->addWidget(m_mapWarning);
-    column->addWidget(m_splitter, 1);
+    column->addLayout(top);
+    column->addWidget(m_views, 1);
     setCentralWidget(central);
 
     for (WindowOverlayView *view : {m_referenceView, m_disparityView}) {
@@ -168,7 +169,8 @@ void MainWindow::buildDocks()
     decisionLayout->addWidget(m_suggestion, 3);
     decisionLayout->addWidget(m_windowStats);
     decisionLayout->addWidget(m_timeline, 1);
-    addDockWidget(Qt::RightDockWidgetArea, dock(tr("Suggestion"), QStringLiteral("suggestionDock"), decision, this));
+    QDockWidget *suggestionDock = dock(tr("Suggestion"), QStringLiteral("suggestionDock"), decision, this);
+    addDockWidget(Qt::RightDockWidgetArea, suggestionDock);
 
     m_parameters = new ParameterPanel(this);
     m_parameters->setObjectName(QStringLiteral("parameterPanel"));
@@ -222,73 +224,16 @@ void MainWindow::buildDocks()
     tabifyDockWidget(tuningDock, histogramDock);
     tabifyDockWidget(histogramDock, teleopDock);
     sourceDock->raise();
-    resizeDocks({sourceDock}, {300}, Qt::Horizontal);
+    // As narrow as they go without clipping (each stops at its minimum): the images get the rest.
+    resizeDocks({sourceDock, suggestionDock}, {300, 300}, Qt::Horizontal);
 
     m_readouts = std::make_unique<StatusReadouts>(statusBar());
 }
 
-void MainWindow::buildMenusAndShortcuts()
-{
-    QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("Open &calibration..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Stereo calibration"), QString(),
-                                                          tr("Calibrations (*.yaml *.yml *.xml *.cal);;All files (*)"));
-        if (!path.isEmpty())
-            loadCalibration(path);
-    });
-    file->addAction(tr("Calibrate from &chessboards..."), this, &MainWindow::openCalibrationWizard);
-    QAction *snapshot = file->addAction(tr("Save &snapshot"), this, &MainWindow::saveSnapshot);
-    snapshot->setShortcut(QKeySequence::Save);
-    file->addSeparator();
-    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu *view = menuBar()->addMenu(tr("&View"));
-    m_stackAction = view->addAction(tr("&Stack the views"));
-    m_stackAction->setCheckable(true);
-    m_stackAction->setObjectName(QStringLiteral("stackAction"));
-    connect(m_stackAction, &QAction::triggered, this, [this](bool stacked) {
-        m_layoutChosen = true;
-        setStacked(stacked);
-    });
-    m_tintAction = view->addAction(tr("&Tint pixels above T"));
-    m_tintAction->setCheckable(true);
-    m_tintAction->setChecked(true);
-    connect(m_tintAction, &QAction::toggled, this, [this] { m_latest = m_latest ? m_latest : m_shown; render(); });
-    QAction *fullScreen = view->addAction(tr("&Full screen"));
-    fullScreen->setShortcut(Qt::Key_F11);
-    connect(fullScreen, &QAction::triggered, this, [this] { setWindowState(windowState() ^ Qt::WindowFullScreen); });
-    QAction *teleop = view->addAction(tr("T&eleoperation view"), this, &MainWindow::openTeleopView);
-    teleop->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-    view->addSeparator();
-    for (QDockWidget *d : findChildren<QDockWidget *>())
-        view->addAction(d->toggleViewAction());
-
-    QMenu *control = menuBar()->addMenu(tr("&Control"));
-    QAction *pause = control->addAction(tr("&Pause / play"), this, &MainWindow::togglePause);
-    pause->setShortcut(Qt::Key_Space);
-    QAction *step = control->addAction(tr("&Step one frame"), this, &MainWindow::stepFrame);
-    step->setShortcuts({QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_Left)});
-    control->addSeparator();
-    const std::array<std::pair<DecisionMethod, QString>, 3> methods{
-        {{DecisionMethod::Mean, tr("Method: &mean")},
-         {DecisionMethod::Threshold, tr("Method: &threshold")},
-         {DecisionMethod::Multi, tr("Method: m&ulti-threshold")}}};
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-        QAction *a = control->addAction(methods[i].second);
-        a->setShortcut(QKeySequence(Qt::Key_1 + int(i)));
-        const DecisionMethod method = methods[i].first;
-        connect(a, &QAction::triggered, this, [this, method] { selectMethod(method); });
-    }
-    // Shortcuts work wherever the focus is, spin boxes included.
-    for (QAction *a : {pause, step})
-        a->setShortcutContext(Qt::ApplicationShortcut);
-}
-
 void MainWindow::restoreUiState()
 {
-    const QSettings settings;
-    if (!restoreGeometry(settings.value(UiSettings::kGeometry).toByteArray())) {
+    const SavedWindowState saved = SavedWindowState::read();
+    if (!restoreGeometry(saved.geometry)) {
         // First start: most of the screen, and never more than a 1024x768 one can show.
         const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry()
                                                               : QRect(0, 0, 1024, 768);
@@ -296,55 +241,39 @@ void MainWindow::restoreUiState()
         if (screen.width() < 1100)
             resize(screen.size() - QSize(16, 40));
     }
-    restoreState(settings.value(UiSettings::kState).toByteArray());
-    m_layoutChosen = settings.contains(UiSettings::kStacked);
-    if (m_layoutChosen)
-        setStacked(settings.value(UiSettings::kStacked).toBool());
-    m_tintAction->setChecked(settings.value(UiSettings::kTintAbove, true).toBool());
-    TeleopOptions teleop;
-    teleop.hold.holdFrames = settings.value(UiSettings::kHoldFrames, 0).toInt();
-    teleop.hold.holdMs = settings.value(UiSettings::kHoldMs, 0).toLongLong();
-    teleop.staleMs = settings.value(UiSettings::kStaleMs, 0).toLongLong();
-    m_teleopPanel->setOptions(teleop);
-    if (settings.contains(UiSettings::kUdpTarget))
-        m_teleopPanel->setTarget(settings.value(UiSettings::kUdpTarget).toString());
+    restoreState(saved.dockState);
+    if (saved.stacked)
+        setStacked(*saved.stacked);
+    m_tintAction->setChecked(saved.tintAbove);
+    m_teleopPanel->setOptions(saved.teleop); // the watchdog read with its default and clamped (SPEC 5)
+    if (saved.udpTarget)
+        m_teleopPanel->setTarget(*saved.udpTarget);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    QSettings settings;
-    settings.setValue(UiSettings::kGeometry, saveGeometry());
-    settings.setValue(UiSettings::kState, saveState());
-    if (m_layoutChosen)
-        settings.setValue(UiSettings::kStacked, isStacked());
-    settings.setValue(UiSettings::kTintAbove, m_tintAction->isChecked());
-    settings.setValue(UiSettings::kUdpTarget, m_teleopPanel->target());
-    settings.setValue(UiSettings::kHoldFrames, m_link.options().hold.holdFrames);
-    settings.setValue(UiSettings::kHoldMs, qlonglong(m_link.options().hold.holdMs));
-    settings.setValue(UiSettings::kStaleMs, qlonglong(m_link.options().staleMs));
+    SavedWindowState saved;
+    saved.geometry = saveGeometry();
+    saved.dockState = saveState();
+    saved.stacked = m_views->arrangement();
+    saved.tintAbove = m_tintAction->isChecked();
+    saved.udpTarget = m_teleopPanel->target();
+    saved.teleop = m_link.options();
+    saved.lastSettingsJson = QString::fromUtf8(QJsonDocument(settingsToJson(m_settings)).toJson(QJsonDocument::Compact));
+    saved.write();
     if (m_teleopView)
         m_teleopView->close();
-    settings.setValue(UiSettings::kLastSettings,
-                      QString::fromUtf8(QJsonDocument(settingsToJson(m_settings)).toJson(QJsonDocument::Compact)));
     QMainWindow::closeEvent(event);
 }
 
 void MainWindow::setStacked(bool stacked)
 {
-    m_splitter->setOrientation(stacked ? Qt::Vertical : Qt::Horizontal);
+    m_views->setArrangement(stacked);
     if (m_stackAction && m_stackAction->isChecked() != stacked)
         m_stackAction->setChecked(stacked);
 }
 
-void MainWindow::resizeEvent(QResizeEvent *event)
-{
-    QMainWindow::resizeEvent(event);
-    // Until the operator chooses, two 4:3 images go side by side only where they fit that way.
-    if (!m_layoutChosen && m_splitter)
-        setStacked(m_splitter->width() < m_splitter->height() * 2);
-}
-
-bool MainWindow::isStacked() const { return m_splitter->orientation() == Qt::Vertical; }
+bool MainWindow::isStacked() const { return m_views->isStacked(); }
 
 Settings MainWindow::settings() const { return m_settings; }
 
@@ -422,6 +351,7 @@ bool MainWindow::openSource(const SourceChoice &choice)
     SourceOptions options;
     options.loop = choice.loop;
     options.framesPerSecond = choice.framesPerSecond;
+    options.swapLeftRight = choice.swapLeftRight;
     std::unique_ptr<FrameSource> source;
     QString description;
     if (choice.spec.isEmpty()) {
@@ -514,6 +444,7 @@ void MainWindow::render()
 
     const DisparityColorizer colorizer(m_settings.matcher.range.minDisparity, m_settings.matcher.range.maxDisparity());
     const QImage reference = toQImage(frame.reference);
+    m_views->setImageSize(reference.size());
     m_referenceView->setFrame(reference, report);
     m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
     m_disparityView->setAboveMask(m_tintAction->isChecked() ? aboveThresholdMask(frame.disparity, report.parameters.threshold)
@@ -549,6 +480,15 @@ TeleopView *MainWindow::openTeleopView()
         m_teleopView = new TeleopView(this);
         m_teleopView->setWindowFlag(Qt::Window);
         m_teleopView->setTeleopState(m_link.state());
+        // Its STOP button, and Escape and Ctrl+R while it has the focus: the window's actions.
+        m_teleopView->addActions({m_stopAction, m_releaseAction});
+        connect(m_teleopView, &TeleopView::stopRequested, m_stopAction, &QAction::trigger);
+        connect(m_teleopView, &TeleopView::releaseRequested, m_releaseAction, &QAction::trigger);
+        // Back in the window, its keys work at once (where no window manager would activate it).
+        connect(m_teleopView, &TeleopView::closed, this, [this] {
+            raise();
+            activateWindow();
+        });
     }
     // The screen the operator window is on; the geometry also serves where no window manager
     // makes the window full screen.

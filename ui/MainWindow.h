@@ -12,26 +12,31 @@
 #include <optional>
 
 class QLabel;
-class QSplitter;
 
 namespace stereoavoid {
 
 class CalibrationWizard;
 class ColorBar;
 class DisparityHistogram;
+class FieldKeyFilter;
 class ParameterPanel;
 class StatusReadouts;
+class StopButton;
 class SuggestionTimeline;
 class SuggestionWidget;
 class TeleopPanel;
 class TeleopView;
+class ViewPair;
 class WindowOverlayView;
 class WindowStatsPanel;
 
 // The operator window: the rectified reference and the disparity map with the three windows,
 // the suggestion with every method's outcome, per-window statistics, histograms and a timeline,
 // the tuning panel and the source controls. It never waits for the camera or the matcher: the
-// pipeline works on its own threads and hands results over as values.
+// pipeline works on its own threads and hands results over as values. The operator's STOP is
+// always in sight above the views (the central widget, which no dock can hide) and on Escape
+// wherever the focus is; plain keys (Space, the arrows, 1/2/3) act on the run only while no field
+// has the focus (FieldKeyFilter).
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -47,6 +52,8 @@ public:
     bool loadCalibration(const QString &path);
     // The calibration wizard beside the window, fed with the source's raw pairs.
     CalibrationWizard *openCalibrationWizard();
+    // The operator's choice of the views' arrangement; until one is made, whichever shows the
+    // images larger.
     void setStacked(bool stacked);
     bool isStacked() const;
 
@@ -62,6 +69,11 @@ public:
     TeleopView *openTeleopView();
     TeleopView *teleopView() const { return m_teleopView; }
     SourcePanel *sourcePanel() const { return m_sourcePanel; }
+    // The operator's STOP: the button above the views, and the action on Escape (Ctrl+R releases).
+    StopButton *stopButton() const { return m_stopButton; }
+    QAction *stopAction() const { return m_stopAction; }
+    QAction *releaseAction() const { return m_releaseAction; }
+    ViewPair *viewPair() const { return m_views; }
     ParameterPanel *parameterPanel() const { return m_parameters; }
     long long framesShown() const { return m_framesShown; }
     // The result on screen, if any.
@@ -83,7 +95,6 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
-    void resizeEvent(QResizeEvent *event) override;
 
 private:
     void buildViews();
@@ -102,8 +113,9 @@ private:
     bool m_userCalibration = false;
     QString m_sourceDescription;
 
-    QSplitter *m_splitter = nullptr;
+    ViewPair *m_views = nullptr;
     QLabel *m_mapWarning = nullptr;
+    StopButton *m_stopButton = nullptr;
     WindowOverlayView *m_referenceView = nullptr;
     WindowOverlayView *m_disparityView = nullptr;
     ColorBar *m_colorBar = nullptr;
@@ -118,7 +130,9 @@ private:
     std::unique_ptr<StatusReadouts> m_readouts;
     QAction *m_tintAction = nullptr;
     QAction *m_stackAction = nullptr;
-    bool m_layoutChosen = false; // the operator chose side by side or stacked; else it follows the shape
+    QAction *m_stopAction = nullptr;
+    QAction *m_releaseAction = nullptr;
+    FieldKeyFilter *m_fieldKeys = nullptr;
 
     std::optional<PipelineResult> m_latest; // newest result, not yet drawn
     std::optional<PipelineResult> m_shown;  // what is on screen

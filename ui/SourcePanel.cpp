@@ -68,6 +68,12 @@ SourcePanel::SourcePanel(QWidget *parent)
     playbackRow->addWidget(m_loop);
     playbackRow->addWidget(m_fps, 1);
     form->addRow(tr("Playback"), playbackRow);
+    m_swap = new QCheckBox(tr("Swap left and right"), this);
+    m_swap->setObjectName(QStringLiteral("swapLeftRight"));
+    m_swap->setToolTip(tr("Left and right the other way round, for a camera or video wired the other way (--swap-left-right); "
+                          "it takes effect when the source is opened. Swapped cameras show as a map that makes no sense, "
+                          "said above the views."));
+    form->addRow(QString(), m_swap);
     layout->addLayout(form);
 
     m_open = new QPushButton(tr("Open source"), this);
@@ -156,6 +162,7 @@ SourceChoice SourcePanel::choice() const
     SourceChoice c;
     c.loop = m_loop->isEnabled() && m_loop->isChecked();
     c.framesPerSecond = m_fps->isEnabled() ? m_fps->value() : -1.0;
+    c.swapLeftRight = m_swap->isChecked();
     const QString path = m_path->text().trimmed();
     switch (m_kind->currentData().toInt()) {
     case Sample: c.spec = QStringLiteral("sample"); break;
@@ -203,6 +210,7 @@ void SourcePanel::showChoice(const SourceChoice &c)
     m_path->setText(path);
     m_right->setText(kind == Pair ? c.right : QString());
     m_loop->setChecked(c.loop);
+    m_swap->setChecked(c.swapLeftRight);
     m_fps->setValue(std::max(-1.0, c.framesPerSecond));
 }
 

@@ -23,6 +23,7 @@ struct SourceChoice {
     QString left, right;  // a pair of image files
     bool loop = false;
     double framesPerSecond = -1.0; // < 0: the source's own pace
+    bool swapLeftRight = false;    // --swap-left-right: a camera or video wired the other way round
 };
 
 // Choosing the source (sample, camera, pair, folder, video, recording), playing, pausing,
@@ -66,6 +67,7 @@ private:
     QLineEdit *m_right = nullptr;
     QPushButton *m_browseRight = nullptr;
     QCheckBox *m_loop = nullptr;
+    QCheckBox *m_swap = nullptr;
     QDoubleSpinBox *m_fps = nullptr;
     QPushButton *m_open = nullptr;
     QPushButton *m_play = nullptr;

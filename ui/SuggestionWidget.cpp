@@ -92,6 +92,8 @@ QColor stopSignColor() { return QColor(200, 20, 20); }
 
 QString decidedStopReason() { return QObject::tr("nothing is known in any window"); }
 
+QString operatorStopReason() { return QObject::tr("operator STOP"); }
+
 SuggestionWidget::SuggestionWidget(QWidget *parent)
     : QWidget(parent)
 {
@@ -126,11 +128,13 @@ Direction SuggestionWidget::shownSuggestion() const
 
 bool SuggestionWidget::showsStopSign() const
 {
-    return m_teleop.stopped || (m_available && shownSuggestion() == Direction::Stop);
+    return m_teleop.stopping() || (m_available && shownSuggestion() == Direction::Stop);
 }
 
 QString SuggestionWidget::caption() const
 {
+    if (m_teleop.operatorStop)
+        return tr("STOP: %1").arg(operatorStopReason()); // the operator's wins over the watchdog's
     if (m_teleop.stopped)
         return tr("STOP: %1").arg(m_teleop.reason);
     if (!m_available)

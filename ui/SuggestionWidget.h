@@ -12,8 +12,8 @@ namespace stereoavoid {
 // The suggestion, large and unmistakable: an arrow or the turn-around sign in its colour, the
 // words under it, and the outcome of every method side by side with the selected one framed.
 // With hysteresis the large symbol is the held suggestion (what the robot is told) and the raw
-// one is named under it while they differ. A stop, from the watchdog or from the decision itself
-// (nothing known in any window, SPEC 4a), shows the one stop sign with its reason.
+// one is named under it while they differ. A stop, from the operator's STOP, the watchdog or the
+// decision itself (nothing known in any window, SPEC 4a), shows the one stop sign with its reason.
 class SuggestionWidget : public QWidget
 {
     Q_OBJECT
@@ -29,8 +29,10 @@ public:
     Direction suggestion() const { return m_decisions.of(m_selected); }
     // What the large symbol shows: the held suggestion when there is one, else the raw.
     Direction shownSuggestion() const;
-    bool isStopped() const { return m_teleop.stopped; }
-    // The stop sign is painted: the watchdog fired, or the shown suggestion is stop.
+    // The link tells the robot stop: the operator's STOP or the watchdog's.
+    bool isStopped() const { return m_teleop.stopping(); }
+    bool isOperatorStopped() const { return m_teleop.operatorStop; }
+    // The stop sign is painted: the link stops the robot, or the shown suggestion is stop.
     bool showsStopSign() const;
     // The words under the symbol, as painted.
     QString caption() const;
@@ -57,5 +59,7 @@ void paintStopSymbol(QPainter &painter, const QRectF &box);
 QColor stopSignColor();
 // Why a decision says stop (SPEC 4a); the watchdog gives its own reason.
 QString decidedStopReason();
+// Why the robot stands while the operator's STOP is latched: "operator STOP".
+QString operatorStopReason();
 
 } // namespace stereoavoid

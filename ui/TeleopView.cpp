@@ -1,12 +1,16 @@
 #include "ui/TeleopView.h"
 
 #include "ui/DirectionStyle.h"
+#include "ui/OperatorKeys.h"
+#include "ui/StopButton.h"
 #include "ui/SuggestionWidget.h"
 #include "ui/WindowStyle.h"
 
 #include <QFontMetricsF>
 #include <QKeyEvent>
 #include <QPainter>
+#include <QPushButton>
+#include <QShortcut>
 
 #include <algorithm>
 
@@ -34,6 +38,68 @@ TeleopView::TeleopView(QWidget *parent) : QWidget(parent)
     setWindowTitle(tr("StereoAvoid: teleoperation"));
     setAttribute(Qt::WA_OpaquePaintEvent);
     setFocusPolicy(Qt::StrongFocus);
+
+    m_stop = new StopButton(this);
+    m_stop->setObjectName(QStringLiteral("teleopStopButton"));
+    m_stop->setTextPixels(26);
+    connect(m_stop, &StopButton::stopRequested, this, &TeleopView::stopRequested);
+    connect(m_stop, &StopButton::releaseRequested, this, &TeleopView::releaseRequested);
+
+    const QString leaveKey = OperatorKeys::text(OperatorKeys::teleopView());
+    m_leave = new QPushButton(tr("Leave (%1)").arg(leaveKey), this);
+    m_leave->setObjectName(QStringLiteral("leaveTeleopView"));
+    m_leave->setFocusPolicy(Qt::NoFocus);
+    m_leave->setToolTip(tr("Back to the operator window (%1); Esc is STOP here, it does not leave").arg(leaveKey));
+    m_leave->setStyleSheet(QStringLiteral("QPushButton { background: #303030; color: #e0e0e0; border: 1px solid #808080;"
+                                          " border-radius: 4px; padding: 6px 16px; font-size: 16px; }"));
+    connect(m_leave, &QPushButton::clicked, this, &QWidget::close);
+    auto *leave = new QShortcut(OperatorKeys::teleopView(), this);
+    connect(leave, &QShortcut::activated, this, &QWidget::close);
+}
+
+TeleopView::Layout TeleopView::layoutFor(const QRectF &area) const
+{
+    // The image takes the room the suggestion leaves: a column beside it on a wide screen, a
+    // band under it on a tall one. The column ends in the STOP button; Leave sits above it.
+    Layout l;
+    const bool wide = area.width() > 1.2 * area.height();
+    const QRectF side = wide ? QRectF(area.right() - 0.3 * area.width(), area.top(), 0.3 * area.width(), area.height())
+                             : QRectF(area.left(), area.bottom() - 0.34 * area.height(), area.width(), 0.34 * area.height());
+    const double distanceHeight = std::max(28.0, area.height() * 0.08);
+    QRectF imageArea = wide ? QRectF(area.left(), area.top(), side.left() - area.left(), area.height())
+                            : QRectF(area.left(), area.top(), area.width(), side.top() - area.top());
+    l.distanceBox = QRectF(imageArea.left(), imageArea.bottom() - distanceHeight, imageArea.width(), distanceHeight);
+    imageArea.setBottom(l.distanceBox.top());
+    l.imageArea = imageArea.adjusted(12, 12, -12, -6);
+
+    const QRectF inner = side.adjusted(16, 12, -16, -12);
+    const QSizeF leave = m_leave->sizeHint();
+    l.leave = QRectF(inner.right() - leave.width(), inner.top(), leave.width(), leave.height());
+    const double stopHeight = std::clamp(area.height() * 0.11, 56.0, 140.0);
+    const double stopWidth = std::min(inner.width(), std::max(m_stop->sizeHint().width() + 0.0, inner.width() * 0.9));
+    l.stop = QRectF(inner.center().x() - stopWidth / 2, inner.bottom() - stopHeight, stopWidth, stopHeight);
+    l.column = QRectF(inner.left(), l.leave.bottom() + 4, inner.width(), l.stop.top() - 8 - (l.leave.bottom() + 4));
+    return l;
+}
+
+void TeleopView::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    const Layout l = layoutFor(rect());
+    // The words as large as the button allows: the longer latched ones must fit its width too.
+    QFont probe = m_stop->font();
+    probe.setBold(true);
+    probe.setPixelSize(100);
+    const double widest = QFontMetricsF(probe).horizontalAdvance(StopButton::latchedText()) / 100.0;
+    m_stop->setTextPixels(int(std::min(l.stop.height() * 0.36, (l.stop.width() - 48) / widest)));
+    m_stop->setGeometry(l.stop.toAlignedRect());
+    m_leave->setGeometry(l.leave.toAlignedRect());
+}
+
+void TeleopView::closeEvent(QCloseEvent *event)
+{
+    QWidget::closeEvent(event);
+    emit closed();
 }
 
 void TeleopView::setFrame(const QImage &reference, const FrameReport &report)
@@ -53,6 +119,7 @@ void TeleopView::setNearestObstacle(std::optional<double> disparity, std::option
 void TeleopView::setTeleopState(const TeleopState &state)
 {
     m_teleop = state;
+    m_stop->setLatched(state.operatorStop);
     update();
 }
 
@@ -74,7 +141,7 @@ void TeleopView::clear(const QString &why)
 
 std::optional<Direction> TeleopView::shownDirection() const
 {
-    if (m_teleop.stopped)
+    if (m_teleop.stopping())
         return Direction::Stop;
     if (m_teleop.held)
         return m_teleop.held;
@@ -91,6 +158,8 @@ QString TeleopView::suggestionText() const
 
 QString TeleopView::stopReason() const
 {
+    if (m_teleop.operatorStop)
+        return operatorStopReason();
     if (m_teleop.stopped)
         return m_teleop.reason;
     if (shownDirection() != Direction::Stop)
@@ -127,18 +196,10 @@ void TeleopView::paintEvent(QPaintEvent *)
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setRenderHint(QPainter::SmoothPixmapTransform);
 
-    // The image takes the room the suggestion leaves: a column beside it on a wide screen, a
-    // band under it on a tall one.
     const QRectF area = rect();
-    const bool wide = area.width() > 1.2 * area.height();
-    const QRectF side = wide ? QRectF(area.right() - 0.3 * area.width(), area.top(), 0.3 * area.width(), area.height())
-                             : QRectF(area.left(), area.bottom() - 0.34 * area.height(), area.width(), 0.34 * area.height());
-    const double distanceHeight = std::max(28.0, area.height() * 0.08);
-    QRectF imageArea = wide ? QRectF(area.left(), area.top(), side.left() - area.left(), area.height())
-                            : QRectF(area.left(), area.top(), area.width(), side.top() - area.top());
-    const QRectF distanceBox(imageArea.left(), imageArea.bottom() - distanceHeight, imageArea.width(), distanceHeight);
-    imageArea.setBottom(distanceBox.top());
-    imageArea.adjust(12, 12, -12, -6);
+    const Layout layout = layoutFor(area);
+    const QRectF &imageArea = layout.imageArea;
+    const QRectF &distanceBox = layout.distanceBox;
 
     if (!m_reference.isNull() && m_report) {
         const QSizeF fitted = QSizeF(m_reference.size()).scaled(imageArea.size(), Qt::KeepAspectRatio);
@@ -175,7 +236,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     }
 
     const QString distance = distanceText();
-    QFont distanceFont = sizedFont(font(), distanceHeight * 0.6, true);
+    QFont distanceFont = sizedFont(font(), distanceBox.height() * 0.6, true);
     while (distanceFont.pixelSize() > 10 && QFontMetricsF(distanceFont).horizontalAdvance(distance) > distanceBox.width() - 16)
         distanceFont.setPixelSize(distanceFont.pixelSize() * 9 / 10);
     painter.setFont(distanceFont);
@@ -183,7 +244,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     painter.drawText(distanceBox, Qt::AlignCenter, distance);
 
     // The suggestion: the symbol, its words, then what a hold keeps back and the details.
-    const QRectF column = side.adjusted(16, 16, -16, -16);
+    const QRectF &column = layout.column;
     const double captionHeight = column.height() * 0.14;
     const double detailsHeight = column.height() * 0.22;
     const QRectF symbolBox(column.left(), column.top(), column.width(), column.height() - captionHeight - detailsHeight);
@@ -192,7 +253,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     const std::optional<Direction> shown = shownDirection();
     QColor colour = kDim;
     if (shown == Direction::Stop) {
-        paintStopSymbol(painter, symbolBox); // the one stop sign, whether the watchdog or the decision stops
+        paintStopSymbol(painter, symbolBox); // the one stop sign, whoever stops
         colour = kAlarm;
     } else if (shown) {
         colour = directionColor(*shown);
@@ -205,7 +266,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     QStringList details;
     if (const QString reason = stopReason(); !reason.isEmpty())
         details << reason;
-    if (!m_teleop.stopped && m_teleop.held && m_teleop.raw && *m_teleop.raw != *m_teleop.held)
+    if (!m_teleop.stopping() && m_teleop.held && m_teleop.raw && *m_teleop.raw != *m_teleop.held)
         details << tr("now %1, held until it persists").arg(directionLabel(*m_teleop.raw).toLower());
     if (m_report)
         details << tr("%1 method, frame %2").arg(QLatin1String(toString(m_report->parameters.method).data()))
@@ -219,8 +280,10 @@ void TeleopView::paintEvent(QPaintEvent *)
 
 void TeleopView::keyPressEvent(QKeyEvent *event)
 {
+    // Escape is the operator's STOP, never a way out. The window's shortcut takes it before it comes
+    // here; this is for a view without one.
     if (event->key() == Qt::Key_Escape) {
-        close();
+        emit stopRequested();
         return;
     }
     if (event->key() == Qt::Key_F11) {

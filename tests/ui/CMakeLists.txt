@@ -4,3 +4,4 @@ stereoavoid_add_test(tst_insightwidgets SOURCES tst_insightwidgets.cpp LIBRARIES
 stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)
+stereoavoid_add_test(tst_viewpair SOURCES tst_viewpair.cpp LIBRARIES StereoAvoid::Ui)

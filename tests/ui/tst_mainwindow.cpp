@@ -1,14 +1,25 @@
-// The operator window on the bundled sample: views, suggestion, tuning, shortcuts, bad input.
+// The operator window on the bundled sample: views, suggestion, tuning, shortcuts, bad input;
+// the operator's STOP (always in sight, Escape wherever the focus is, a deliberate release), plain
+// keys that stay in the field that has the focus, the two views at one scale, and a layout that
+// clips nothing at 1280x800 and 1920x1080.
 #include "core/pipeline/Pipeline.h"
 #include "ui/CalibrationWizard.h"
+#include "ui/ColorBar.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
+#include "ui/StopButton.h"
 #include "ui/SuggestionWidget.h"
+#include "ui/ViewPair.h"
 #include "ui/WindowOverlayView.h"
+#include "ui/WindowStatsPanel.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
+#include <QCheckBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QSlider>
 #include <QListWidget>
 #include <QRegularExpression>
 #include <QSettings>
@@ -21,6 +32,48 @@
 #include <opencv2/imgproc.hpp>
 
 using namespace stereoavoid;
+
+namespace {
+
+// The window at a given size, shown and active, playing the sample in a loop.
+struct SampleWindow {
+    Pipeline pipeline;
+    MainWindow window{pipeline, Settings{}};
+
+    bool start(QSize size = QSize(1280, 800), double fps = 10.0)
+    {
+        window.resize(size);
+        window.show();
+        window.activateWindow();
+        if (!QTest::qWaitForWindowActive(&window))
+            return false;
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        sample.loop = true;
+        sample.framesPerSecond = fps;
+        return window.openSource(sample);
+    }
+    ~SampleWindow() { pipeline.stop(); }
+};
+
+// A widget's rectangle in its window's pixels.
+QRect inWindow(const QWidget *w)
+{
+    return QRect(w->mapTo(w->window(), QPoint(0, 0)), w->size());
+}
+
+// Brings the dock that holds `w` to the front of its tabs.
+void raiseDockOf(QWidget *w)
+{
+    for (QWidget *p = w; p; p = p->parentWidget()) {
+        if (auto *dock = qobject_cast<QDockWidget *>(p)) {
+            dock->raise();
+            return;
+        }
+    }
+}
+
+} // namespace
 
 class TestMainWindow : public QObject
 {
@@ -215,6 +268,302 @@ private slots:
         MainWindow window(pipeline, Settings{});
         QCOMPARE(window.isStacked(), QSettings().value(QStringLiteral("test/stacked")).toBool());
         QVERIFY(QSettings().value(QStringLiteral("session/settings")).toString().contains(QLatin1String("0.33")));
+    }
+
+    // SPEC 5: a button and a key, Escape, wherever the focus is; released only on purpose.
+    void escapeLatchesTheStopWhereverTheFocusIs()
+    {
+        SampleWindow w;
+        QVERIFY(w.start());
+        MainWindow &window = w.window;
+        SuggestionLink &link = window.suggestionLink();
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        StopButton *button = window.stopButton();
+        QCOMPARE(button->text(), QStringLiteral("STOP (Esc)"));
+        QVERIFY(!link.operatorStop());
+
+        // In a spin box: Escape latches it, and a second Escape does not release it.
+        auto *spin = window.findChild<QAbstractSpinBox *>(QStringLiteral("threshold"));
+        QVERIFY(spin);
+        raiseDockOf(spin);
+        spin->setFocus(Qt::OtherFocusReason);
+        QTRY_VERIFY(spin->hasFocus());
+        QTest::keyClick(spin, Qt::Key_Escape);
+        QVERIFY(link.operatorStop());
+        QCOMPARE(button->text(), QStringLiteral("STOPPED \u2013 release (Ctrl+R)"));
+        QCOMPARE(window.suggestionWidget()->caption(), QStringLiteral("STOP: operator STOP"));
+        QTest::keyClick(spin, Qt::Key_Escape);
+        QVERIFY(link.operatorStop());
+        QTest::keyClick(spin, Qt::Key_Escape, Qt::ShiftModifier); // a held Shift still stops, never releases
+        QVERIFY(link.operatorStop());
+        // A fresh result does not end it.
+        const long long shown = window.framesShown();
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() > shown, 10000);
+        QVERIFY(link.operatorStop());
+        QVERIFY(window.suggestionWidget()->showsStopSign());
+
+        // The button releases it (a second, deliberate act), and latches it again.
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(!link.operatorStop());
+        QCOMPARE(button->text(), StopButton::freeText());
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(link.operatorStop());
+        // Ctrl+R releases it, from a field too.
+        QTest::keyClick(spin, Qt::Key_R, Qt::ControlModifier);
+        QVERIFY(!link.operatorStop());
+
+        // On a slider and in the window itself.
+        auto *slider = window.findChild<QSlider *>(QStringLiteral("threshold-slider"));
+        slider->setFocus(Qt::OtherFocusReason);
+        QTRY_VERIFY(slider->hasFocus());
+        QTest::keyClick(slider, Qt::Key_Escape);
+        QVERIFY(link.operatorStop());
+        link.setOperatorStop(false);
+        QTest::keyClick(&window, Qt::Key_Escape);
+        QVERIFY(link.operatorStop());
+        QVERIFY(window.stopAction()->shortcuts().contains(QKeySequence(Qt::Key_Escape)));
+        QCOMPARE(window.releaseAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
+    }
+
+    // Space, the arrows and 1/2/3 belong to the field that has the focus; elsewhere they pause,
+    // step and choose the method.
+    void plainKeysStayInTheFieldThatHasTheFocus_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<int>("key");
+        QTest::addColumn<bool>("fieldChanges"); // the field's value moves with the key
+        QTest::newRow("T slider, Right") << QStringLiteral("threshold-slider") << int(Qt::Key_Right) << true;
+        QTest::newRow("T slider, Left") << QStringLiteral("threshold-slider") << int(Qt::Key_Left) << true;
+        QTest::newRow("T slider, Space") << QStringLiteral("threshold-slider") << int(Qt::Key_Space) << false;
+        QTest::newRow("T slider, 1") << QStringLiteral("threshold-slider") << int(Qt::Key_1) << false;
+        QTest::newRow("T spin box, Left") << QStringLiteral("threshold") << int(Qt::Key_Left) << false;
+        QTest::newRow("T spin box, Space") << QStringLiteral("threshold") << int(Qt::Key_Space) << false;
+        QTest::newRow("swap check box, Space") << QStringLiteral("swapLeftRight") << int(Qt::Key_Space) << true;
+        QTest::newRow("method combo box, Right") << QStringLiteral("method") << int(Qt::Key_Right) << false;
+    }
+
+    void plainKeysStayInTheFieldThatHasTheFocus()
+    {
+        QFETCH(QString, field);
+        QFETCH(int, key);
+        QFETCH(bool, fieldChanges);
+        SampleWindow w;
+        QVERIFY(w.start());
+        MainWindow &window = w.window;
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        Settings s = window.settings();
+        s.decision.method = DecisionMethod::Threshold; // so that 1 (mean) shows
+        window.applySettings(s);
+        auto *pause = window.findChild<QAction *>(QStringLiteral("pauseAction"));
+        auto *step = window.findChild<QAction *>(QStringLiteral("stepAction"));
+        QSignalSpy paused(pause, &QAction::triggered);
+        QSignalSpy stepped(step, &QAction::triggered);
+
+        auto *target = window.findChild<QWidget *>(field);
+        QVERIFY2(target, qPrintable(field));
+        raiseDockOf(target);
+        target->setFocus(Qt::OtherFocusReason);
+        QTRY_VERIFY(target->hasFocus());
+        const auto valueOf = [&] {
+            if (auto *slider = qobject_cast<QSlider *>(target))
+                return QVariant(slider->value());
+            if (auto *box = qobject_cast<QCheckBox *>(target))
+                return QVariant(box->isChecked());
+            return QVariant();
+        };
+        const QVariant before = valueOf();
+        QTest::keyClick(target, Qt::Key(key));
+        QCOMPARE(paused.count(), 0);
+        QCOMPARE(stepped.count(), 0);
+        QVERIFY(!w.pipeline.isPaused());
+        QVERIFY(window.sourcePanel()->isPlaying());
+        QVERIFY(window.settings().decision.method == DecisionMethod::Threshold);
+        if (fieldChanges)
+            QVERIFY2(valueOf() != before, qPrintable(valueOf().toString()));
+        // The run goes on: a fresh frame comes.
+        const long long shown = window.framesShown();
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() > shown, 10000);
+
+        // The same key outside a field does what the menu says.
+        QTest::keyClick(&window, Qt::Key(key));
+        if (key == Qt::Key_Space) {
+            QCOMPARE(paused.count(), 1);
+            QVERIFY(w.pipeline.isPaused());
+        } else if (key == Qt::Key_1) {
+            QVERIFY(window.settings().decision.method == DecisionMethod::Mean);
+        } else {
+            QCOMPARE(stepped.count(), 1);
+            QVERIFY(!window.sourcePanel()->isPlaying());
+        }
+    }
+
+    // The STOP above the views at either size: in the central widget, not covered, red.
+    void theStopButtonIsAlwaysInSight_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x800") << QSize(1280, 800);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
+    void theStopButtonIsAlwaysInSight()
+    {
+        QFETCH(QSize, size);
+        SampleWindow w;
+        QVERIFY(w.start(size));
+        MainWindow &window = w.window;
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        // Every dock closed or floating cannot take it away: it is not in one.
+        for (QDockWidget *dock : window.findChildren<QDockWidget *>())
+            QVERIFY(!dock->isAncestorOf(window.stopButton()));
+        QVERIFY(window.centralWidget()->isAncestorOf(window.stopButton()));
+        for (QDockWidget *dock : window.findChildren<QDockWidget *>())
+            dock->close();
+        QVERIFY(window.stopButton()->isVisible());
+        const QRect button = inWindow(window.stopButton());
+        QVERIFY(window.rect().contains(button));
+        QCOMPARE(window.childAt(button.center()), window.stopButton());
+        const QImage shot = window.grab().toImage();
+        const QColor fill = shot.pixelColor(button.left() + 6, button.center().y());
+        QVERIFY2(fill.red() > 150 && fill.green() < 60 && fill.blue() < 80, qPrintable(fill.name()));
+    }
+
+    // The reference and the disparity view show the image at one scale, a pixel of one level with
+    // (side by side) or above (stacked) the same pixel of the other; the colour bar is outside both.
+    void theTwoViewsShowTheSamePixelsAtOneScale_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<int>("arrangement"); // -1: left to choose, 0: side by side, 1: stacked
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+            const QString name = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+            QTest::newRow(qPrintable(name + QStringLiteral(", left to choose"))) << size << -1;
+            QTest::newRow(qPrintable(name + QStringLiteral(", side by side"))) << size << 0;
+            QTest::newRow(qPrintable(name + QStringLiteral(", stacked"))) << size << 1;
+        }
+    }
+
+    void theTwoViewsShowTheSamePixelsAtOneScale()
+    {
+        QFETCH(QSize, size);
+        QFETCH(int, arrangement);
+        SampleWindow w;
+        QVERIFY(w.start(size));
+        MainWindow &window = w.window;
+        if (arrangement >= 0)
+            window.setStacked(arrangement == 1);
+        else
+            window.viewPair()->setArrangement(std::nullopt); // whatever an earlier test saved
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        auto *reference = window.findChild<WindowOverlayView *>(QStringLiteral("referenceView"));
+        auto *disparity = window.findChild<WindowOverlayView *>(QStringLiteral("disparityView"));
+        auto *bar = window.findChild<ColorBar *>(QStringLiteral("colorBar"));
+        const QTransform r = reference->imageToWidget();
+        const QTransform d = disparity->imageToWidget();
+        QVERIFY(!r.isIdentity());
+        QCOMPARE(r, d); // the same scale and offset inside equal cells
+        QCOMPARE(reference->size(), disparity->size());
+        const bool stacked = window.isStacked();
+        if (arrangement >= 0)
+            QCOMPARE(stacked, arrangement == 1);
+        for (const QPointF pixel : {QPointF(0.5, 0.5), QPointF(320.5, 240.5), QPointF(639.5, 479.5)}) {
+            const QPointF a = reference->mapTo(&window, r.map(pixel));
+            const QPointF b = disparity->mapTo(&window, d.map(pixel));
+            if (stacked) {
+                QCOMPARE(a.x(), b.x());
+                QVERIFY(b.y() > a.y());
+            } else {
+                QCOMPARE(a.y(), b.y());
+                QVERIFY(b.x() > a.x());
+            }
+        }
+        QVERIFY(!inWindow(bar).intersects(inWindow(reference)));
+        QVERIFY(!inWindow(bar).intersects(inWindow(disparity)));
+        QVERIFY(window.rect().contains(inWindow(bar)));
+        QVERIFY(bar->isVisible());
+        // Left to choose, the arrangement is the one that shows the images larger.
+        if (arrangement < 0) {
+            const ViewPair *pair = window.viewPair();
+            QVERIFY(pair->scaleFor(stacked) >= pair->scaleFor(!stacked));
+        }
+    }
+
+    // Two-line cells (a mean in px and m, "100 % blind" under the valid share) are never clipped.
+    void theStatisticsAreNeverClipped_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x800") << QSize(1280, 800);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
+    void theStatisticsAreNeverClipped()
+    {
+        QFETCH(QSize, size);
+        SampleWindow w;
+        QVERIFY(w.start(size, 0.0));
+        MainWindow &window = w.window;
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        w.pipeline.stop(); // nothing new overwrites the report below
+        QCoreApplication::processEvents();
+        window.renderNow(); // what had come already
+        auto *panel = window.findChild<WindowStatsPanel *>();
+        QVERIFY(panel);
+        // The widest numbers there are: a far mean with its metres, 100 % blind, a long count.
+        FrameReport report = window.shownResult()->frame.report;
+        QVERIFY(report.calibration.has_value());
+        for (int k = 0; k < kWindowCount; ++k) {
+            WindowStats &stats = report.decision.stats.windows[static_cast<std::size_t>(k)];
+            WindowSummary &summary = report.decision.summaries[static_cast<std::size_t>(k)];
+            stats.blind = stats.pixels;
+            stats.valid = stats.pixels;
+            stats.above = 1234567;
+            summary.mean = 249.96;
+            summary.known = 1.0;
+        }
+        report.decision.summaries[0].unknown = true;
+        report.decision.summaries[0].known = 0.245;
+        panel->setReport(report);
+        const auto clipped = [&] {
+            QStringList list;
+            for (QLabel *label : panel->findChildren<QLabel *>()) {
+                const QSize need = label->sizeHint();
+                if (label->width() < need.width() || label->height() < need.height())
+                    list << QStringLiteral("%1 '%2' %3x%4 < %5x%6")
+                                .arg(label->objectName(), label->text())
+                                .arg(label->width())
+                                .arg(label->height())
+                                .arg(need.width())
+                                .arg(need.height());
+            }
+            if (!window.rect().contains(inWindow(panel)))
+                list << QStringLiteral("the panel is outside the window");
+            return list;
+        };
+        QTRY_VERIFY2(clipped().isEmpty(), qPrintable(clipped().join(QLatin1String("; "))));
+        QVERIFY(panel->findChild<QLabel *>(QStringLiteral("centerValid"))->text().contains(QLatin1String("100 % blind")));
+        QVERIFY(panel->findChild<QLabel *>(QStringLiteral("rightMean"))->text().contains(QLatin1String(" m")));
+        // The operator makes the dock as narrow as it goes: still nothing clipped.
+        auto *dock = window.findChild<QDockWidget *>(QStringLiteral("suggestionDock"));
+        window.resizeDocks({dock}, {1}, Qt::Horizontal);
+        QTRY_COMPARE(dock->width(), dock->minimumSizeHint().width());
+        QTRY_VERIFY2(clipped().isEmpty(), qPrintable(clipped().join(QLatin1String("; "))));
+    }
+
+    void theSwapOfLeftAndRightIsAChoiceOfTheSource()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        SourcePanel *panel = window.sourcePanel();
+        auto *swap = panel->findChild<QCheckBox *>(QStringLiteral("swapLeftRight"));
+        QVERIFY(swap);
+        QVERIFY(!panel->choice().swapLeftRight);
+        SourceChoice video;
+        video.spec = QStringLiteral("video:/data/run.avi");
+        video.swapLeftRight = true;
+        panel->showChoice(video);
+        QVERIFY(swap->isChecked());
+        QVERIFY(panel->choice().swapLeftRight);
+        QCOMPARE(panel->choice().spec, video.spec);
+        swap->setChecked(false);
+        QVERIFY(!panel->choice().swapLeftRight);
     }
 
     void fitsA1024x768Screen()
