@@ -75,7 +75,12 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
     } else {
         choice.spec = options.sourceSpec.value_or(QStringLiteral("sample"));
     }
-    if (everyFrame)
+    // Files can wait for the processing, so that a report or saved maps hold every frame; a
+    // camera cannot, and its newest frame always wins.
+    const bool live = choice.spec.startsWith(QLatin1String("dc1394")) || choice.spec.startsWith(QLatin1String("v4l2:"));
+    const bool everyFrameWritten = !options.reportFile.isEmpty() || !options.saveDisparity.isEmpty()
+        || !options.saveRectifiedDir.isEmpty();
+    if (everyFrame || (everyFrameWritten && !live))
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
     pipeline.setFrameLimit(options.frames);
     const bool record = !options.recordDir.isEmpty();

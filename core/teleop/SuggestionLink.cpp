@@ -5,7 +5,7 @@ namespace stereoavoid {
 namespace {
 
 constexpr int kTickMs = 20; // the stop comes at most this late after its time
-const QString kOperatorStop = QStringLiteral("operator STOP");
+const QString kOperatorStop = QString::fromLatin1(kOperatorStopReason);
 
 } // namespace
 

@@ -23,6 +23,8 @@ inline constexpr std::int64_t kMaxStaleMs = 10000;
 // While stale or stopped by the operator, "stop" goes out again this often: one lost datagram
 // must not leave the robot on its last command.
 inline constexpr std::int64_t kStopRepeatMs = 100;
+// The `reason` of the stops the operator's STOP sends.
+inline constexpr char kOperatorStopReason[] = "operator STOP";
 
 struct TeleopOptions {
     StabilizerOptions hold;                 // --hold-frames, --hold-ms
