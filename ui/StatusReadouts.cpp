@@ -1,6 +1,7 @@
 #include "ui/StatusReadouts.h"
 
 #include <QLabel>
+#include <QLayout>
 #include <QStatusBar>
 
 #include <algorithm>
@@ -12,10 +13,26 @@ namespace {
 
 constexpr qint64 kRateWindowMs = 2000;
 
+// Tenths below 10 ms, so that a short stage does not read as 0.
+QString milliseconds(double ms) { return QString::number(ms, 'f', ms < 10.0 ? 1 : 0); }
+
 } // namespace
 
+QString StatusReadouts::stageLabel(const std::string &stage)
+{
+    if (stage == "rectify")
+        return tr("rectify");
+    if (stage == "match")
+        return tr("match");
+    if (stage == "decide")
+        return tr("decide");
+    if (stage == "wait")
+        return tr("waiting for source");
+    return QString::fromStdString(stage);
+}
+
 StatusReadouts::StatusReadouts(QStatusBar *bar)
-    : m_cursor(new QLabel(bar)), m_metrics(new QLabel(bar))
+    : m_bar(bar), m_cursor(new QLabel(bar)), m_metrics(new QLabel(bar))
 {
     m_cursor->setObjectName(QStringLiteral("cursorReadout"));
     m_metrics->setObjectName(QStringLiteral("metrics"));
@@ -38,15 +55,26 @@ void StatusReadouts::showMetrics(const PipelineResult &result)
     const double fps = m_resultTimes.size() > 1
         ? 1000.0 * double(m_resultTimes.size() - 1) / double(std::max<qint64>(1, m_resultTimes.back() - m_resultTimes.front()))
         : 0.0;
-    QString stages;
-    for (const auto &[stage, ms] : report.timingsMs)
-        stages += QStringLiteral(" %1 %2").arg(QString::fromStdString(stage)).arg(ms, 0, 'f', 1);
-    m_metrics->setText(tr("%1 fps |%2 ms | latency %3 ms | frame %4 | dropped %5")
-                           .arg(fps, 0, 'f', 1)
-                           .arg(stages)
-                           .arg(result.measurements.latencyMs, 0, 'f', 0)
-                           .arg(report.frame)
-                           .arg(result.measurements.droppedFrames + result.measurements.droppedResults));
+    // The work first, in the order it is done; then the wait for the source, which a paced file
+    // or a camera sets and no tuning shortens.
+    QStringList parts{tr("%1 fps").arg(fps, 0, 'f', 1)};
+    QString waiting;
+    for (const auto &[stage, ms] : report.timingsMs) {
+        const QString part = tr("%1 %2 ms").arg(stageLabel(stage), milliseconds(ms));
+        if (stage == "wait")
+            waiting = part;
+        else
+            parts << part;
+    }
+    if (!waiting.isEmpty())
+        parts << waiting;
+    parts << tr("latency %1 ms").arg(result.measurements.latencyMs, 0, 'f', 0) << tr("frame %1").arg(report.frame)
+          << tr("dropped %1").arg(result.measurements.droppedFrames + result.measurements.droppedResults);
+    m_metrics->setText(parts.join(QStringLiteral(" \u00b7 ")));
+    // A screenshot run grabs the window right after a result: the bar is laid out now, or the
+    // label would keep the last text's width and clip this one.
+    if (QLayout *layout = m_bar->layout())
+        layout->activate();
 }
 
 void StatusReadouts::showCursor(const std::optional<PipelineResult> &shown, QPoint pixel,

@@ -9,6 +9,7 @@
 
 #include <deque>
 #include <optional>
+#include <string>
 
 class QLabel;
 class QStatusBar;
@@ -16,7 +17,8 @@ class QStatusBar;
 namespace stereoavoid {
 
 // The operator window's two permanent status bar readouts: the disparity (and depth) under the
-// cursor, and the frame rate over the last two seconds with the stage times, latency and drops.
+// cursor, and the frame rate over the last two seconds with the time of each stage of work, the
+// wait for the source apart, the latency and the drops.
 class StatusReadouts
 {
     Q_DECLARE_TR_FUNCTIONS(StatusReadouts)
@@ -33,6 +35,9 @@ public:
                     const std::optional<StereoCalibration> &calibration);
 
 private:
+    static QString stageLabel(const std::string &stage);
+
+    QStatusBar *m_bar = nullptr;
     QLabel *m_cursor = nullptr;
     QLabel *m_metrics = nullptr;
     std::deque<qint64> m_resultTimes;

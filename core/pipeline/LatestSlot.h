@@ -28,6 +28,19 @@ public:
         return replaced;
     }
 
+    // Puts only into an empty slot, never over an item waiting to be taken. True when put.
+    bool putIfEmpty(T item)
+    {
+        {
+            const std::lock_guard lock(m_mutex);
+            if (m_item.has_value())
+                return false;
+            m_item = std::move(item);
+        }
+        m_ready.notify_one();
+        return true;
+    }
+
     // Waits up to `timeout` for an item; none when the wait ran out or the slot was woken.
     std::optional<T> take(std::chrono::milliseconds timeout)
     {

@@ -8,6 +8,7 @@
 #include <QMetaObject>
 
 #include <chrono>
+#include <utility>
 
 // Filtered with QT_LOGGING_RULES or --log-rules ("stereoavoid.*.debug=true").
 Q_LOGGING_CATEGORY(lcPipeline, "stereoavoid.pipeline", QtInfoMsg)
@@ -36,7 +37,14 @@ Pipeline::Pipeline(QObject *parent)
     qRegisterMetaType<SourceStatus>();
 }
 
-Pipeline::~Pipeline() { stop(); }
+Pipeline::~Pipeline()
+{
+    stop();
+    // The source outlives the members its listener posts through.
+    const std::lock_guard lock(m_mutex);
+    if (m_source)
+        m_source->setStatusListener({});
+}
 
 std::expected<void, std::string> Pipeline::setSettings(const Settings &settings)
 {
@@ -74,13 +82,22 @@ void Pipeline::setSource(std::unique_ptr<FrameSource> source)
     const bool wasRunning = m_running.load();
     stopCapture();
     std::shared_ptr<FrameSource> shared(std::move(source));
-    if (shared) {
-        shared->setStatusListener([this](const SourceStatus &status) { onOwnerThread([this, status] { emit sourceStatusChanged(status); }); });
-    }
+    std::shared_ptr<FrameSource> old;
+    std::uint64_t sourceGeneration = 0;
     {
         const std::lock_guard lock(m_mutex);
-        m_source = std::move(shared);
+        old = std::exchange(m_source, shared);
+        beginGeneration();
+        sourceGeneration = ++m_sourceGeneration;
         m_sourceChanged = true;
+    }
+    old.reset(); // outside the lock: a source may close itself (and report it) when destroyed
+    if (shared) {
+        shared->setStatusListener([this, sourceGeneration](const SourceStatus &status) { announceStatus(status, sourceGeneration); });
+        // Opened before it came here (the window opens a source to check it), it reported its
+        // state to no one: without this the old source's "closed" would be the last word.
+        if (shared->isOpen())
+            announceStatus(shared->status(), sourceGeneration);
     }
     if (m_frames.tryTake())
         --m_inFlight;
@@ -132,6 +149,21 @@ void Pipeline::stop()
         m_frames.wake();
         m_processThread.join();
     }
+    // Both threads are gone: whatever they left belongs to the run that ended.
+    m_frames.clear();
+    m_results.clear();
+    m_inFlight = 0;
+    const std::lock_guard lock(m_mutex);
+    beginGeneration();
+}
+
+void Pipeline::beginGeneration()
+{
+    // With m_mutex held. The last frame and job are the old generation's: never re-decided or
+    // re-matched into the new one.
+    ++m_generation;
+    m_lastFrame.reset();
+    m_lastJob.reset();
 }
 
 void Pipeline::pause()
@@ -162,22 +194,26 @@ void Pipeline::step()
 void Pipeline::captureLoop(std::stop_token stop)
 {
     std::shared_ptr<FrameSource> source;
+    std::uint64_t generation = 0;
     {
         const std::lock_guard lock(m_mutex);
         source = m_source;
+        generation = m_generation;
     }
     if (!source)
         return;
     if (!source->isOpen()) {
         if (auto opened = source->open(); !opened) {
-            notify(&Pipeline::errorOccurred, QString::fromStdString(opened.error()));
+            notify(Message::Kind::Error, QString::fromStdString(opened.error()), generation);
             return;
         }
     }
     long long captured = 0;
+    // Since the capture thread asked for the frame: kept across grabs that time out.
+    std::optional<std::chrono::steady_clock::time_point> waitingSince;
     while (!stop.stop_requested()) {
         if (m_frameLimit >= 0 && captured >= m_frameLimit) {
-            notify(&Pipeline::sourceEnded, QStringLiteral("%1 frames captured").arg(captured));
+            notify(Message::Kind::Ended, QStringLiteral("%1 frames captured").arg(captured), generation);
             break;
         }
         {
@@ -186,24 +222,26 @@ void Pipeline::captureLoop(std::stop_token stop)
             if (stop.stop_requested())
                 break;
         }
-        const auto start = std::chrono::steady_clock::now();
+        if (!waitingSince || m_paused)
+            waitingSince = std::chrono::steady_clock::now(); // a pause is not the source's wait
         auto pair = source->grab(kGrabTimeout);
-        const double grabMs = millisecondsSince(start);
         if (!pair) {
             const GrabError &e = pair.error();
             if (stop.stop_requested())
                 break;
             if (e.kind == GrabError::Kind::Timeout)
                 continue;
+            waitingSince.reset();
             if (e.kind == GrabError::Kind::EndOfStream) {
-                notify(&Pipeline::sourceEnded, QString::fromStdString(e.message));
+                notify(Message::Kind::Ended, QString::fromStdString(e.message), generation);
                 break;
             }
-            notify(&Pipeline::errorOccurred, QString::fromStdString(e.message));
+            notify(Message::Kind::Error, QString::fromStdString(e.message), generation);
             if (!source->isOpen())
                 break;
             continue; // one bad frame (a mismatched pair, a corrupt frame): the next may be fine
         }
+        const double waitMs = millisecondsSince(*std::exchange(waitingSince, std::nullopt));
         ++captured;
         if (m_paused) {
             const std::lock_guard lock(m_pauseMutex);
@@ -214,14 +252,14 @@ void Pipeline::captureLoop(std::stop_token stop)
             const std::lock_guard lock(m_recorderMutex);
             if (m_recorder.isRecording()) {
                 if (auto recorded = m_recorder.record(*pair); !recorded)
-                    notify(&Pipeline::recordingStopped, QString::fromStdString(recorded.error()));
+                    notify(Message::Kind::RecordingStopped, QString::fromStdString(recorded.error()), generation);
             }
         }
         if (m_delivery == Delivery::EveryFrame) {
             while (!stop.stop_requested() && !m_frames.waitUntilEmpty(kIdleWait)) {
             }
         }
-        if (!m_frames.put(Job{std::move(*pair), grabMs}))
+        if (!m_frames.put(Job{std::move(*pair), waitMs, generation}))
             ++m_inFlight;
     }
 }
@@ -230,8 +268,8 @@ void Pipeline::processLoop(std::stop_token stop)
 {
     FrameAnalyzer analyzer;
     while (!stop.stop_requested()) {
-        bool redecide = false;
-        bool rematch = false;
+        std::optional<FrameResult> redecide;
+        std::uint64_t generation = 0;
         DecisionParameters decision;
         {
             // Parameters are applied here, between frames, never in the middle of one.
@@ -245,51 +283,52 @@ void Pipeline::processLoop(std::stop_token stop)
             if (m_sourceChanged)
                 analyzer.resetHealth();
             m_sourceChanged = false;
-            redecide = m_decisionChanged && !m_settingsChanged && m_lastFrame.has_value();
-            // Paused, a matcher change has no next frame to show in: match the last one again.
-            rematch = m_settingsChanged && m_paused && m_lastJob.has_value();
-            if (rematch && !m_frames.put(*m_lastJob))
+            if (m_decisionChanged && !m_settingsChanged)
+                redecide = m_lastFrame;
+            // Paused, a matcher change has no next frame to show in: match the last one again,
+            // unless a frame (a stepped one) is waiting: it is newer and gets the new settings.
+            if (m_settingsChanged && m_paused && m_lastJob && m_frames.putIfEmpty(*m_lastJob))
                 ++m_inFlight;
             decision = m_settings.decisionParameters();
+            generation = m_generation;
             m_settingsChanged = m_decisionChanged = m_calibrationChanged = false;
         }
         if (redecide) {
             PipelineResult result;
-            {
-                const std::lock_guard lock(m_mutex);
-                result.frame = analyzer.decideAgain(*m_lastFrame, decision);
-            }
+            result.frame = analyzer.decideAgain(*redecide, decision);
             result.decisionOnly = true;
             result.measurements.processed = m_processed.load();
             result.measurements.droppedFrames = m_frames.dropped();
-            publish(std::move(result));
+            publish(std::move(result), generation);
         }
 
         auto job = m_frames.take(kIdleWait);
         if (!job || stop.stop_requested())
             continue;
-        if (!rematch) {
+        {
             const std::lock_guard lock(m_mutex);
-            m_lastJob = *job;
+            if (job->generation == m_generation)
+                m_lastJob = *job;
         }
         auto frame = analyzer.analyze(job->pair);
         if (!frame) {
             --m_inFlight;
-            notify(&Pipeline::errorOccurred, QString::fromStdString(frame.error()));
+            notify(Message::Kind::Error, QString::fromStdString(frame.error()), job->generation);
             continue;
         }
         PipelineResult result;
-        result.measurements.grabMs = job->grabMs;
+        result.measurements.waitMs = job->waitMs;
         result.measurements.latencyMs = millisecondsSinceEpochUs(job->pair.timestampUs);
         result.measurements.processed = ++m_processed;
         result.measurements.droppedFrames = m_frames.dropped();
-        frame->report.timingsMs.insert(frame->report.timingsMs.begin(), {"grab", job->grabMs});
+        frame->report.timingsMs.insert(frame->report.timingsMs.begin(), {"wait", job->waitMs});
         result.frame = std::move(*frame);
         {
             const std::lock_guard lock(m_mutex);
-            m_lastFrame = result.frame;
+            if (job->generation == m_generation)
+                m_lastFrame = result.frame;
         }
-        publish(std::move(result));
+        publish(std::move(result), job->generation);
         --m_inFlight;
     }
 }
@@ -326,25 +365,68 @@ bool Pipeline::isIdle() const
     return m_inFlight == 0 && !m_deliveryPending && !m_results.hasItem();
 }
 
-template <typename F>
-void Pipeline::onOwnerThread(F &&function)
+void Pipeline::post(Message message)
 {
-    // Every signal leaves from the owner's thread, whoever is listening and however connected.
-    QMetaObject::invokeMethod(this, std::forward<F>(function), Qt::QueuedConnection);
+    // Every signal leaves from the owner's thread, whoever is listening and however connected;
+    // one queue keeps them in the order they were posted.
+    bool first = false;
+    {
+        const std::lock_guard lock(m_messagesMutex);
+        first = m_messages.empty();
+        m_messages.push_back(std::move(message));
+    }
+    if (first)
+        QMetaObject::invokeMethod(this, &Pipeline::deliverMessages, Qt::QueuedConnection);
 }
 
-void Pipeline::notify(void (Pipeline::*signal)(const QString &), const QString &message)
+void Pipeline::notify(Message::Kind kind, const QString &text, std::uint64_t generation)
 {
-    onOwnerThread([this, signal, message] { emit(this->*signal)(message); });
+    post(Message{kind, text, {}, generation});
 }
 
-void Pipeline::publish(PipelineResult result)
+void Pipeline::announceStatus(const SourceStatus &status, std::uint64_t sourceGeneration)
 {
-    if (m_delivery == Delivery::EveryFrame) {
+    post(Message{Message::Kind::Status, {}, status, sourceGeneration});
+}
+
+void Pipeline::deliverMessages()
+{
+    std::vector<Message> messages;
+    {
+        const std::lock_guard lock(m_messagesMutex);
+        messages.swap(m_messages);
+    }
+    // Checked one by one: a slot may call stop() or setSource(), which end a generation.
+    for (const Message &m : messages) {
+        switch (m.kind) {
+        case Message::Kind::Status:
+            if (m.generation == m_sourceGeneration)
+                emit sourceStatusChanged(m.status);
+            break;
+        case Message::Kind::Ended:
+            if (m.generation == m_generation)
+                emit sourceEnded(m.text);
+            break;
+        case Message::Kind::Error:
+            if (m.generation == m_generation)
+                emit errorOccurred(m.text);
+            break;
+        case Message::Kind::RecordingStopped: // about the recording, whichever run it was
+            emit recordingStopped(m.text);
+            break;
+        }
+    }
+}
+
+void Pipeline::publish(PipelineResult result, std::uint64_t generation)
+{
+    // Every frame when asked for; while paused too, so that a stepped frame's result is never
+    // replaced (by its re-decision or re-match) before the owner has it.
+    if (m_delivery == Delivery::EveryFrame || m_paused) {
         while (m_running && !m_results.waitUntilEmpty(kIdleWait)) {
         }
     }
-    m_results.put(std::move(result));
+    m_results.put(StampedResult{std::move(result), generation});
     if (!m_deliveryPending.exchange(true))
         QMetaObject::invokeMethod(this, &Pipeline::deliver, Qt::QueuedConnection);
 }
@@ -352,11 +434,11 @@ void Pipeline::publish(PipelineResult result)
 void Pipeline::deliver()
 {
     m_deliveryPending = false;
-    auto result = m_results.tryTake();
-    if (!result)
-        return;
-    result->measurements.droppedResults = m_results.dropped();
-    emit resultReady(*result);
+    auto stamped = m_results.tryTake();
+    if (!stamped || stamped->generation != m_generation)
+        return; // nothing, or of a run that stopped or a source that was replaced
+    stamped->result.measurements.droppedResults = m_results.dropped();
+    emit resultReady(stamped->result);
 }
 
 } // namespace stereoavoid

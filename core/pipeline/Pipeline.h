@@ -10,16 +10,21 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 namespace stereoavoid {
 
 // Counters and timings that come with every result.
 struct PipelineMeasurements {
-    double grabMs = 0.0;          // waiting for and copying the frame out of the source
+    // Blocked in the source's grab(): waiting for the camera's or a paced file's next frame, and
+    // the source reading it out (FrameSource does not report those apart). The work that
+    // follows is in the frame's timings (rectify, match, decide).
+    double waitMs = 0.0;
     double latencyMs = 0.0;       // capture timestamp to result
     long long processed = 0;      // frames that became results
     long long droppedFrames = 0;  // captured, replaced by a newer one before processing
@@ -35,7 +40,9 @@ struct PipelineResult {
 // Capture on one thread, processing (rectify, match, statistics, decisions) on another, results
 // to the owner's thread as values. The latest item wins at every stage: a stage holds at most one
 // pending item and counts what it drops. Settings are complete values applied between frames;
-// a change of decision parameters alone re-decides the last map at once.
+// a change of decision parameters alone re-decides the last map at once. Once stop() or
+// setSource() (called on the owner's thread) has returned, nothing of the old run or source
+// reaches the owner: no result, no error, no end, and no status of an old source.
 class Pipeline : public QObject
 {
     Q_OBJECT
@@ -49,7 +56,8 @@ public:
     Settings settings() const;
     void setCalibration(std::optional<StereoCalibration> calibration);
 
-    // Replaces the source, also while running; the pipeline opens it if it is not open.
+    // Replaces the source, also while running; the pipeline opens it if it is not open. A source
+    // opened before it came here has its current status announced.
     void setSource(std::unique_ptr<FrameSource> source);
 
     // LatestWins (live use): stale frames and results are dropped so that what is shown is the
@@ -77,7 +85,7 @@ public slots:
     void stop();
     void pause();
     void resume();
-    // While paused: capture and process exactly one more frame.
+    // While paused: capture and process exactly one more frame; it always becomes a result.
     void step();
 
 signals:
@@ -88,20 +96,37 @@ signals:
     void recordingStopped(const QString &message);
 
 private:
+    // What goes to the owner carries the generation it belongs to. stop() and setSource() begin
+    // a new one; the owner's thread drops anything of an older one.
     struct Job {
         CapturedPair pair;
-        double grabMs = 0.0;
+        double waitMs = 0.0;
+        std::uint64_t generation = 0;
+    };
+    struct StampedResult {
+        PipelineResult result;
+        std::uint64_t generation = 0;
+    };
+    // A signal other than a result, waiting for the owner's thread; kept in order.
+    struct Message {
+        enum class Kind { Status, Ended, Error, RecordingStopped };
+        Kind kind = Kind::Error;
+        QString text;
+        SourceStatus status;
+        std::uint64_t generation = 0; // of the source for a status, of the run otherwise
     };
 
     void captureLoop(std::stop_token stop);
     void processLoop(std::stop_token stop);
     void stopCapture();
     void startCapture();
-    void publish(PipelineResult result);
-    template <typename F>
-    void onOwnerThread(F &&function);
-    void notify(void (Pipeline::*signal)(const QString &), const QString &message);
+    void beginGeneration();
+    void publish(PipelineResult result, std::uint64_t generation);
+    void post(Message message);
+    void notify(Message::Kind kind, const QString &text, std::uint64_t generation);
+    void announceStatus(const SourceStatus &status, std::uint64_t sourceGeneration);
     void deliver();
+    void deliverMessages();
 
     mutable std::mutex m_mutex; // guards the fields below it that are shared across threads
     Settings m_settings;
@@ -110,13 +135,17 @@ private:
     bool m_decisionChanged = false;
     bool m_calibrationChanged = false;
     bool m_sourceChanged = false;
-    std::optional<FrameResult> m_lastFrame; // for decision-only changes
-    std::optional<Job> m_lastJob;           // for matcher changes while paused
+    std::optional<FrameResult> m_lastFrame; // for decision-only changes; of this generation only
+    std::optional<Job> m_lastJob;           // for matcher changes while paused; likewise
+    std::atomic<std::uint64_t> m_generation{0};       // results, errors, the end; new at stop() and setSource()
+    std::atomic<std::uint64_t> m_sourceGeneration{0}; // status messages; new at setSource()
 
     std::shared_ptr<FrameSource> m_source;
     LatestSlot<Job> m_frames;
-    LatestSlot<PipelineResult> m_results;
+    LatestSlot<StampedResult> m_results;
     std::atomic<bool> m_deliveryPending{false};
+    std::mutex m_messagesMutex;
+    std::vector<Message> m_messages;
 
     std::atomic<Delivery> m_delivery{Delivery::LatestWins};
     std::atomic<long long> m_frameLimit{-1};

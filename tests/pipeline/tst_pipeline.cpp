@@ -1,6 +1,8 @@
-// The threaded pipeline: order, dropping stale frames, live parameters, control, bounded stop.
+// The threaded pipeline: order, dropping stale frames, live parameters, control, bounded stop,
+// nothing delivered of a stopped run or a replaced source, stepped frames kept, stage timings.
 #include "core/pipeline/Pipeline.h"
 
+#include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
@@ -8,50 +10,89 @@
 #include <opencv2/imgproc.hpp>
 
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 using namespace stereoavoid;
 
 namespace {
 
-// Stands in for a camera: a textured plane at a known disparity, as fast as asked, for `count`
-// frames (or without end), optionally blocking in grab() until closed.
-class SyntheticSource : public FrameSource
+// A textured plane at 20 px disparity: right(x) = left(x + 20).
+std::pair<cv::Mat1b, cv::Mat1b> planeAt20(cv::Size size)
+{
+    cv::Mat1b texture(size);
+    cv::randu(texture, 0, 255);
+    cv::Mat1b right(size, uchar(0));
+    const int d = 20;
+    texture.colRange(d, size.width).copyTo(right.colRange(0, size.width - d));
+    return {texture, right};
+}
+
+// Stands in for a camera that follows a script, one step per grab: a frame (after `pace`), a
+// failed grab, the end, or a grab held until the test releases a frame or the source is closed.
+// After the script, `then` repeats. Opening restarts the script and reports "streaming NAME".
+class ScriptedSource : public FrameSource
 {
 public:
-    SyntheticSource(std::string name, int count, cv::Size size = {320, 240}, bool blocking = false)
-        : m_name(std::move(name)), m_count(count), m_blocking(blocking)
+    enum class Step { Frame, Fail, End, Hold };
+
+    ScriptedSource(std::string name, std::vector<Step> script, Step then, cv::Size size = {320, 240})
+        : m_name(std::move(name)), m_script(std::move(script)), m_then(then)
     {
-        cv::Mat1b texture(size);
-        cv::randu(texture, 0, 255);
-        m_left = texture;
-        m_right = cv::Mat1b(size, uchar(0));
-        const int d = 20;
-        texture.colRange(d, size.width).copyTo(m_right.colRange(0, size.width - d)); // right(x) = left(x + d)
+        std::tie(m_left, m_right) = planeAt20(size);
     }
 
     std::string description() const override { return m_name; }
+    void setPace(std::chrono::milliseconds pace) { m_pace = pace; }
+    // A held grab serves a frame.
+    void release()
+    {
+        {
+            const std::lock_guard lock(m_mutex);
+            ++m_released;
+        }
+        m_wake.notify_all();
+    }
+    // Grabs begun: when grab k has begun, the capture thread has handed on every frame before it.
     int grabs() const { return m_grabs; }
 
 protected:
     std::expected<void, std::string> openDevice() override
     {
-        m_closed = false;
+        {
+            const std::lock_guard lock(m_mutex);
+            m_closed = false;
+        }
+        m_position = 0;
         m_served = 0;
+        reportStatus(SourceState::Streaming, m_name);
         return {};
     }
 
     std::expected<CapturedPair, GrabError> grabFrame(std::chrono::milliseconds) override
     {
         ++m_grabs;
-        if (m_blocking) {
-            std::unique_lock lock(m_mutex);
-            m_wake.wait(lock, [this] { return m_closed; }); // a device that never answers
-            return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_name + ": closed"});
-        }
-        if (m_count >= 0 && m_served >= m_count)
+        const Step step = m_position < m_script.size() ? m_script[m_position++] : m_then;
+        std::unique_lock lock(m_mutex);
+        switch (step) {
+        case Step::End:
             return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_name + ": end"});
+        case Step::Fail:
+            return std::unexpected(GrabError{GrabError::Kind::Failed, m_name + ": a bad frame"});
+        case Step::Hold:
+            m_wake.wait(lock, [this] { return m_closed || m_released > 0; });
+            if (m_closed)
+                return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_name + ": closed"});
+            --m_released;
+            break;
+        case Step::Frame:
+            if (m_wake.wait_for(lock, m_pace, [this] { return m_closed; }))
+                return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_name + ": closed"});
+            break;
+        }
+        lock.unlock();
         CapturedPair pair;
         pair.left = m_left.clone();
         pair.right = m_right.clone();
@@ -70,15 +111,45 @@ protected:
 
 private:
     std::string m_name;
-    int m_count;
-    bool m_blocking;
+    std::vector<Step> m_script;
+    Step m_then;
+    std::size_t m_position = 0; // the capture thread's alone
+    int m_served = 0;
+    std::chrono::milliseconds m_pace{0};
     cv::Mat1b m_left, m_right;
-    std::atomic<int> m_served{0};
     std::atomic<int> m_grabs{0};
     std::mutex m_mutex;
     std::condition_variable m_wake;
     bool m_closed = false;
+    int m_released = 0;
 };
+
+using Step = ScriptedSource::Step;
+
+std::vector<Step> frames(int count) { return std::vector<Step>(std::size_t(count), Step::Frame); }
+
+// Waits for the pipeline's threads without running this thread's event loop, so that what they
+// queue for the owner stays queued. The limit only ends a test that would hang.
+bool waitWithoutEvents(const std::function<bool()> &condition)
+{
+    const QDeadlineTimer limit(20000);
+    while (!condition()) {
+        if (limit.hasExpired())
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+
+QString sourceOf(const PipelineResult &result) { return QString::fromStdString(result.frame.report.source); }
+
+double timing(const FrameReport &report, const std::string &stage)
+{
+    for (const auto &[name, ms] : report.timingsMs)
+        if (name == stage)
+            return ms;
+    return -1.0;
+}
 
 Settings smallSearch()
 {
@@ -102,7 +173,7 @@ private slots:
     {
         Pipeline pipeline;
         QVERIFY(pipeline.setSettings(smallSearch()));
-        pipeline.setSource(std::make_unique<SyntheticSource>("A", 12));
+        pipeline.setSource(std::make_unique<ScriptedSource>("A", frames(12), Step::End));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
         pipeline.start();
@@ -118,7 +189,7 @@ private slots:
             // The textured plane is at 20 px in the searched columns.
             const float d = r.frame.disparity.pixels(120, 200);
             QVERIFY2(std::abs(d - 20.0f) < 0.5f, qPrintable(QString::number(d)));
-            for (const char *stage : {"grab", "rectify", "match", "decide"}) {
+            for (const char *stage : {"wait", "rectify", "match", "decide"}) {
                 bool found = false;
                 for (const auto &[name, ms] : r.frame.report.timingsMs)
                     found = found || (name == stage && ms >= 0.0);
@@ -134,7 +205,7 @@ private slots:
         Pipeline pipeline;
         Settings s; // 256 disparities at 1024x768: far slower than the source
         QVERIFY(pipeline.setSettings(s));
-        pipeline.setSource(std::make_unique<SyntheticSource>("fast", 60, cv::Size(1024, 768)));
+        pipeline.setSource(std::make_unique<ScriptedSource>("fast", frames(60), Step::End, cv::Size(1024, 768)));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
         pipeline.start();
@@ -151,7 +222,7 @@ private slots:
     {
         Pipeline pipeline;
         QVERIFY(pipeline.setSettings(smallSearch()));
-        pipeline.setSource(std::make_unique<SyntheticSource>("endless", -1));
+        pipeline.setSource(std::make_unique<ScriptedSource>("endless", frames(0), Step::Frame));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         pipeline.start();
         QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 2, 10000);
@@ -180,7 +251,7 @@ private slots:
     {
         Pipeline pipeline;
         QVERIFY(pipeline.setSettings(smallSearch()));
-        pipeline.setSource(std::make_unique<SyntheticSource>("one", 1));
+        pipeline.setSource(std::make_unique<ScriptedSource>("one", frames(1), Step::End));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
         pipeline.start();
@@ -210,8 +281,8 @@ private slots:
     void stopIsBoundedWhileTheSourceBlocks()
     {
         Pipeline pipeline;
-        auto source = std::make_unique<SyntheticSource>("stuck", -1, cv::Size(320, 240), true);
-        SyntheticSource *raw = source.get();
+        auto source = std::make_unique<ScriptedSource>("stuck", frames(0), Step::Hold);
+        ScriptedSource *raw = source.get();
         pipeline.setSource(std::move(source));
         pipeline.start();
         QTRY_VERIFY_WITH_TIMEOUT(raw->grabs() > 0, 5000); // the capture thread is inside grab()
@@ -226,11 +297,11 @@ private slots:
     {
         Pipeline pipeline;
         QVERIFY(pipeline.setSettings(smallSearch()));
-        pipeline.setSource(std::make_unique<SyntheticSource>("A", -1));
+        pipeline.setSource(std::make_unique<ScriptedSource>("A", frames(0), Step::Frame));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         pipeline.start();
         QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 2, 10000);
-        pipeline.setSource(std::make_unique<SyntheticSource>("B", -1));
+        pipeline.setSource(std::make_unique<ScriptedSource>("B", frames(0), Step::Frame));
         QTRY_VERIFY_WITH_TIMEOUT(QString::fromStdString(resultAt(results, results.count() - 1).frame.report.source)
                                      .startsWith(QLatin1String("B#")),
                                  10000);
@@ -245,7 +316,7 @@ private slots:
     {
         Pipeline pipeline;
         QVERIFY(pipeline.setSettings(smallSearch()));
-        pipeline.setSource(std::make_unique<SyntheticSource>("steps", -1));
+        pipeline.setSource(std::make_unique<ScriptedSource>("steps", frames(0), Step::Frame));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         pipeline.pause();
         pipeline.start();
@@ -260,6 +331,182 @@ private slots:
         QCOMPARE(resultAt(results, 1).frame.report.frame, resultAt(results, 0).frame.report.frame + 1);
         pipeline.resume();
         QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 5, 10000);
+        pipeline.stop();
+    }
+
+    void aStoppedRunDeliversNothingMore()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        // Every frame: processing waits for delivery, so results are left queued for the owner.
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+        auto source = std::make_unique<ScriptedSource>("run", frames(3), Step::Hold);
+        ScriptedSource *raw = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        // The fourth grab begun: the third frame was handed on, so the second went to processing.
+        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 4; }));
+        pipeline.stop();
+        QCoreApplication::sendPostedEvents();
+        QCOMPARE(results.count(), 0);
+
+        pipeline.start(); // the same source, opened again: its script starts over
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 1, 10000);
+        QCOMPARE(resultAt(results, 0).frame.report.frame, 0LL); // nothing of the first run came first
+        pipeline.stop();
+    }
+
+    void aReplacedSourceDeliversNothingMore()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+        auto source = std::make_unique<ScriptedSource>("A", frames(3), Step::Hold);
+        ScriptedSource *raw = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 4; })); // A's results wait for the owner
+        pipeline.setSource(std::make_unique<ScriptedSource>("B", frames(0), Step::Frame));
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 2, 10000);
+        for (qsizetype i = 0; i < results.count(); ++i)
+            QVERIFY2(sourceOf(resultAt(results, i)).startsWith(QLatin1String("B#")), qPrintable(sourceOf(resultAt(results, i))));
+        pipeline.stop();
+    }
+
+    void aDecisionChangeAfterASwitchLeavesTheOldMapAlone()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setSource(std::make_unique<ScriptedSource>("A", frames(1), Step::Hold));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 10000);
+        auto source = std::make_unique<ScriptedSource>("B", frames(0), Step::Hold);
+        ScriptedSource *b = source.get();
+        pipeline.setSource(std::move(source));
+        Settings s = smallSearch();
+        s.decision.threshold = 15.0;
+        QVERIFY(pipeline.setSettings(s));
+        QTest::qWait(300);
+        QCOMPARE(results.count(), 1); // A's last map is not re-decided once B is the source
+        b->release();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 2, 10000);
+        const PipelineResult r = resultAt(results, 1);
+        QCOMPARE(sourceOf(r), QStringLiteral("B#0"));
+        QVERIFY(!r.decisionOnly);
+        QCOMPARE(r.frame.report.parameters.threshold, 15.0);
+        pipeline.stop();
+    }
+
+    void anOldSourcesMessagesNeverFollowTheNewOnes()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("A", std::vector{Step::Frame, Step::Fail, Step::End}, Step::End);
+        ScriptedSource *a = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy statuses(&pipeline, &Pipeline::sourceStatusChanged);
+        QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
+        QSignalSpy errors(&pipeline, &Pipeline::errorOccurred);
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        // A's error and end are queued (setSource joins A's capture thread) but not yet delivered.
+        QVERIFY(waitWithoutEvents([&] { return a->grabs() >= 3; }));
+        // Opened before it is handed over, as the operator window does: its "streaming" had no listener.
+        auto b = std::make_unique<ScriptedSource>("B", frames(0), Step::Frame);
+        QVERIFY(b->open());
+        pipeline.setSource(std::move(b));
+        QTRY_VERIFY_WITH_TIMEOUT(!results.isEmpty() && sourceOf(resultAt(results, results.count() - 1)).startsWith(QLatin1String("B#")),
+                                 10000);
+        QCoreApplication::sendPostedEvents();
+        QCOMPARE(ended.count(), 0);
+        QCOMPARE(errors.count(), 0);
+        QVERIFY(!statuses.isEmpty());
+        for (qsizetype i = 0; i < statuses.count(); ++i) {
+            const auto status = statuses.at(i).at(0).value<SourceStatus>();
+            QVERIFY2(status.state == SourceState::Streaming && status.message == "B",
+                     qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(toString(status.state).data()), QString::fromStdString(status.message))));
+        }
+        pipeline.stop();
+    }
+
+    void aSteppedFrameSurvivesAMatcherChange()
+    {
+        Pipeline pipeline;
+        Settings s; // 256 disparities at 1024x768: matching takes long enough for the steps below to overtake it
+        QVERIFY(pipeline.setSettings(s));
+        auto source = std::make_unique<ScriptedSource>("steps", frames(0), Step::Frame, cv::Size(1024, 768));
+        ScriptedSource *raw = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.pause();
+        pipeline.start();
+        pipeline.step();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 20000);
+        s.matcher.uniquenessRatio = 5;
+        QVERIFY(pipeline.setSettings(s)); // paused: frame 0 is matched again
+        QVERIFY(waitWithoutEvents([&] { return !pipeline.isIdle(); })); // the re-match has begun
+        pipeline.step();
+        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 2; })); // frame 1 waits while it runs
+        s.matcher.uniquenessRatio = 25;
+        QVERIFY(pipeline.setSettings(s)); // and another change comes before frame 1 is taken
+        const auto steppedFrameShown = [&] {
+            for (qsizetype i = 0; i < results.count(); ++i)
+                if (resultAt(results, i).frame.report.frame == 1 && !resultAt(results, i).decisionOnly)
+                    return true;
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(steppedFrameShown(), 20000);
+        pipeline.stop();
+    }
+
+    void aSteppedFrameIsDeliveredBeforeItsReDecision()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setSource(std::make_unique<ScriptedSource>("steps", frames(0), Step::Frame));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.pause();
+        pipeline.start();
+        pipeline.step();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 10000);
+        // The sleeps hold this thread's events back, so that frame 1's result and its re-decision
+        // are both made before either is delivered; what is checked does not depend on them.
+        pipeline.step();
+        QTest::qSleep(300);
+        Settings s = smallSearch();
+        s.decision.threshold = 15.0;
+        QVERIFY(pipeline.setSettings(s));
+        QTest::qSleep(300);
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 3, 10000);
+        QCOMPARE(resultAt(results, 1).frame.report.frame, 1LL);
+        QVERIFY(!resultAt(results, 1).decisionOnly); // the link feeds on fresh results
+        QVERIFY(resultAt(results, 2).decisionOnly);
+        QCOMPARE(resultAt(results, 2).frame.report.parameters.threshold, 15.0);
+        pipeline.stop();
+    }
+
+    void waitingForTheSourceIsTimedApartFromTheWork()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("paced", frames(2), Step::End);
+        source->setPace(std::chrono::milliseconds(100)); // as a 10 fps file source
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 2, 10000);
+        for (qsizetype i = 0; i < results.count(); ++i) {
+            const PipelineResult r = resultAt(results, i);
+            const FrameReport &report = r.frame.report;
+            QVERIFY2(timing(report, "wait") >= 100.0, qPrintable(QString::number(timing(report, "wait"))));
+            QCOMPARE(r.measurements.waitMs, timing(report, "wait"));
+            QCOMPARE(timing(report, "grab"), -1.0); // the old name, wait and work together, is gone
+            for (const char *stage : {"rectify", "match", "decide"})
+                QVERIFY2(timing(report, stage) >= 0.0, stage);
+        }
         pipeline.stop();
     }
 
