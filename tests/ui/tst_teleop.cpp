@@ -432,12 +432,20 @@ private slots:
         QVERIFY(window.calibration().has_value());
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 3, 20000);
 
-        // One datagram per fresh frame, parseable, its held suggestion the link's.
-        QTRY_VERIFY_WITH_TIMEOUT(receiver.hasPendingDatagrams(), 5000);
-        QByteArray datagram(int(receiver.pendingDatagramSize()), '\0');
-        receiver.readDatagram(datagram.data(), datagram.size());
-        const QJsonObject first = QJsonDocument::fromJson(datagram).object();
-        QVERIFY2(first.contains("suggestion") && first.contains("raw") && first["windows"].isArray(), datagram.constData());
+        // One datagram per fresh frame, parseable, its held suggestion the link's. The stream
+        // was on before the first frame: the watchdog's stops may come first.
+        QByteArray datagram;
+        QJsonObject first;
+        while (!first.contains("raw")) {
+            QTRY_VERIFY_WITH_TIMEOUT(receiver.hasPendingDatagrams(), 5000);
+            datagram.resize(int(receiver.pendingDatagramSize()));
+            receiver.readDatagram(datagram.data(), datagram.size());
+            first = QJsonDocument::fromJson(datagram).object();
+            QVERIFY2(first.contains("suggestion") && first.contains("datagram"), datagram.constData());
+            if (!first.contains("raw"))
+                QCOMPARE(first["suggestion"].toString(), QStringLiteral("stop"));
+        }
+        QVERIFY2(first["windows"].isArray(), datagram.constData());
         QVERIFY(window.suggestionLink().datagramsSent() >= 1);
 
         // The teleoperation view, full screen, with the centre window's nearest obstacle in metres.
