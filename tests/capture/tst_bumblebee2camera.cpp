@@ -1,10 +1,14 @@
 // The Bumblebee2 driver against a simulated IEEE-1394 bus: choosing the camera, configuring
-// it, streaming, timeouts, corrupt frames, unplugging, close() from another thread and the
-// factory calibration; and the real libdc1394 bus on a machine without a camera.
+// it, the byte order it reports, streaming the newest frame, timeouts, corrupt frames,
+// unplugging, close() from another thread, the factory calibration, its features as camera
+// controls and the camera list; and the real libdc1394 bus on a machine without a camera.
+#include "FakeDc1394Bus.h"
+
 #include "core/calibration/CalibrationReader.h"
 #include "core/capture/dc1394/Bumblebee2Camera.h"
 #include "core/capture/dc1394/BumblebeeImage.h"
 #include "core/capture/dc1394/Dc1394Bus.h"
+#include "core/capture/dc1394/Dc1394CameraList.h"
 
 #include <QFile>
 #include <QRegularExpression>
@@ -23,370 +27,15 @@
 #include <sstream>
 #include <thread>
 
-#include <sys/eventfd.h>
-#include <unistd.h>
-
 using namespace stereoavoid;
+using namespace stereoavoid::testing;
 using namespace std::chrono_literals;
 
 namespace {
 
-constexpr std::uint64_t kGuid = 0x00b09d0100a1b2c3ull;
-constexpr std::uint64_t kOtherGuid = 0x00b09d0100d4e5f6ull;
-
-struct FakeFrame {
-    std::vector<std::uint8_t> bytes;
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-    std::uint64_t timestampUs = 0;
-    bool corrupt = false;
-};
-
-// A bus with one camera's worth of state, driven by the test: frames are pushed in, the camera
-// can be unplugged and plugged back. Its descriptor is a semaphore eventfd holding one count per
-// frame waiting, as a real capture descriptor is readable while the ring holds a frame.
-class FakeDc1394Bus final : public Dc1394Bus
-{
-public:
-    FakeDc1394Bus()
-        : m_fd(::eventfd(0, EFD_SEMAPHORE | EFD_NONBLOCK | EFD_CLOEXEC))
-    {
-    }
-    ~FakeDc1394Bus() override { ::close(m_fd); }
-
-    // Test side.
-    std::vector<Dc1394CameraId> cameras;
-    std::map<std::uint64_t, std::uint32_t> registers;
-    std::string enumerateError;
-    Dc1394ImageSize maxSize{16, 12};
-    Dc1394PacketLimits limits{4, 4096};
-
-    void push(FakeFrame frame)
-    {
-        const std::lock_guard lock(m_mutex);
-        m_queue.push_back(std::move(frame));
-        if (m_capturing)
-            signal();
-    }
-    void unplug()
-    {
-        const std::lock_guard lock(m_mutex);
-        m_plugged = false;
-        if (m_capturing)
-            signal(); // the descriptor reports the loss, as a vanished device does
-    }
-    void replug()
-    {
-        const std::lock_guard lock(m_mutex);
-        m_plugged = true;
-    }
-    std::vector<std::string> calls() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_calls;
-    }
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> writes() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_writes;
-    }
-    std::vector<std::uint32_t> packetSizes() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_packetSizes;
-    }
-    std::optional<Dc1394Coding> coding() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_coding;
-    }
-    std::uint64_t openGuid() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_openGuid;
-    }
-    bool frameOutstanding() const
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_outstanding;
-    }
-
-    // Bus side.
-    Dc1394Result<std::vector<Dc1394CameraId>> enumerateCameras() override
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back("enumerate");
-        if (!enumerateError.empty())
-            return std::unexpected(enumerateError);
-        if (!m_plugged)
-            return std::vector<Dc1394CameraId>{};
-        return cameras;
-    }
-    Dc1394Result<> openCamera(std::uint64_t guid, int) override
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back("open");
-        const bool known = std::any_of(cameras.begin(), cameras.end(), [&](const auto &id) { return id.guid == guid; });
-        if (!m_plugged || !known)
-            return std::unexpected(std::string("fake: no such camera"));
-        m_openGuid = guid;
-        return {};
-    }
-    void closeCamera() override
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back("camera free");
-        m_openGuid = 0;
-    }
-    Dc1394Result<> setIsoSpeed400() override { return alive("iso 400"); }
-    Dc1394Result<Dc1394ImageSize> format7Mode3MaxImageSize() override
-    {
-        if (auto ok = alive("max size"); !ok)
-            return std::unexpected(ok.error());
-        return maxSize;
-    }
-    Dc1394Result<> setFormat7Mode3(Dc1394Coding coding, Dc1394ImageSize size, std::uint32_t packetBytes) override
-    {
-        if (auto ok = alive("format7"); !ok)
-            return ok;
-        const std::lock_guard lock(m_mutex);
-        if (size.width != maxSize.width || size.height != maxSize.height)
-            return std::unexpected(std::string("fake: not the full-size region"));
-        m_coding = coding;
-        m_packetSizes.push_back(packetBytes == 0 ? limits.maxBytes : packetBytes);
-        return {};
-    }
-    Dc1394Result<Dc1394PacketLimits> format7Mode3PacketLimits() override
-    {
-        if (auto ok = alive("packet limits"); !ok)
-            return std::unexpected(ok.error());
-        return limits;
-    }
-    Dc1394Result<std::uint32_t> readControlRegister(std::uint64_t offset) override
-    {
-        const std::lock_guard lock(m_mutex);
-        if (!m_plugged || m_openGuid == 0)
-            return std::unexpected(std::string("fake: camera gone"));
-        const auto found = registers.find(offset);
-        if (found == registers.end())
-            return std::unexpected(std::string("fake: no register"));
-        return found->second;
-    }
-    Dc1394Result<> writeControlRegister(std::uint64_t offset, std::uint32_t value) override
-    {
-        const std::lock_guard lock(m_mutex);
-        if (!m_plugged || m_openGuid == 0)
-            return std::unexpected(std::string("fake: camera gone"));
-        m_writes.emplace_back(offset, value);
-        registers[offset] = value;
-        return {};
-    }
-    Dc1394Result<> setupCapture(std::uint32_t) override
-    {
-        if (auto ok = alive("capture setup"); !ok)
-            return ok;
-        const std::lock_guard lock(m_mutex);
-        m_capturing = true;
-        for (std::size_t i = 0; i < m_queue.size(); ++i)
-            signal();
-        return {};
-    }
-    Dc1394Result<> stopCapture() override
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back("capture stop");
-        m_capturing = false;
-        std::uint64_t count = 0;
-        while (::read(m_fd, &count, sizeof count) > 0) {
-        }
-        return {};
-    }
-    int captureFileDescriptor() override
-    {
-        const std::lock_guard lock(m_mutex);
-        return m_capturing ? m_fd : -1;
-    }
-    Dc1394Result<std::optional<Dc1394Frame>> dequeuePoll() override
-    {
-        const std::lock_guard lock(m_mutex);
-        if (!m_capturing)
-            return std::unexpected(std::string("fake: no capture"));
-        if (!m_plugged)
-            return std::unexpected(std::string("fake: camera unplugged"));
-        std::uint64_t count = 0;
-        const bool token = ::read(m_fd, &count, sizeof count) > 0;
-        if (m_queue.empty() || !token)
-            return std::optional<Dc1394Frame>{};
-        m_current = std::move(m_queue.front());
-        m_queue.pop_front();
-        m_outstanding = true;
-        Dc1394Frame frame;
-        frame.image = m_current.bytes.data();
-        frame.imageBytes = m_current.bytes.size();
-        frame.width = m_current.width;
-        frame.height = m_current.height;
-        frame.timestampUs = m_current.timestampUs;
-        frame.corrupt = m_current.corrupt;
-        frame.handle = &m_current;
-        return std::optional<Dc1394Frame>{frame};
-    }
-    Dc1394Result<> enqueue(const Dc1394Frame &frame) override
-    {
-        const std::lock_guard lock(m_mutex);
-        if (frame.handle != &m_current || !m_outstanding)
-            return std::unexpected(std::string("fake: enqueue of a frame not dequeued"));
-        m_outstanding = false;
-        return {};
-    }
-    Dc1394Result<> setTransmission(bool on) override
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back(on ? "transmission on" : "transmission off");
-        if (on && !m_plugged)
-            return std::unexpected(std::string("fake: camera gone"));
-        return {};
-    }
-
-private:
-    Dc1394Result<> alive(const char *call)
-    {
-        const std::lock_guard lock(m_mutex);
-        m_calls.push_back(call);
-        if (!m_plugged || m_openGuid == 0)
-            return std::unexpected(std::string("fake: camera gone"));
-        return {};
-    }
-    void signal()
-    {
-        const std::uint64_t one = 1;
-        if (::write(m_fd, &one, sizeof one) != sizeof one)
-            qFatal("fake bus: eventfd write failed");
-    }
-
-    const int m_fd;
-    mutable std::mutex m_mutex;
-    bool m_plugged = true;
-    bool m_capturing = false;
-    bool m_outstanding = false;
-    std::uint64_t m_openGuid = 0;
-    std::optional<Dc1394Coding> m_coding;
-    std::deque<FakeFrame> m_queue;
-    FakeFrame m_current;
-    std::vector<std::string> m_calls;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> m_writes;
-    std::vector<std::uint32_t> m_packetSizes;
-};
-
-const char kCalibration[] = "# Triclops calibration, serial 7654321\nbaseline 0.120023\nfocal 0.8134\n";
 // A real Bumblebee2's factory calibration, from the shared data beside the repository (it
 // states no licence, so the project does not copy it).
 const QString kTriclops = STEREOAVOID_SHARED_DATA "/bumblebee2_triclops/triclops.cal";
-
-void storeCalibration(FakeDc1394Bus &bus, const std::string &text)
-{
-    bus.registers[0x1FFC] = static_cast<std::uint32_t>(text.size());
-    for (std::size_t i = 0; i < text.size(); i += 4) {
-        std::uint32_t word = 0;
-        for (std::size_t k = 0; k < 4; ++k) {
-            const std::uint8_t byte = i + k < text.size() ? static_cast<std::uint8_t>(text[i + k]) : 0;
-            word |= std::uint32_t(byte) << (24 - 8 * k);
-        }
-        bus.registers[0x2000 + i] = word;
-    }
-}
-
-std::shared_ptr<FakeDc1394Bus> bumblebeeBus(BayerPattern pattern = BayerPattern::RGGB)
-{
-    auto bus = std::make_shared<FakeDc1394Bus>();
-    bus->cameras = {{kGuid, 0, "Point Grey Research", "Bumblebee2 BB2-08S2C"}};
-    bus->registers[0x1040] = bayerPatternRegisterValue(pattern);
-    bus->registers[0x1048] = 0x80000001; // left big-endian by the last program
-    bus->registers[0x884] = 0x80000000;
-    storeCalibration(*bus, kCalibration);
-    return bus;
-}
-
-cv::Mat mosaicOf(cv::Vec3b bgr, cv::Size size)
-{
-    cv::Mat mosaic(size, CV_8UC1);
-    for (int y = 0; y < size.height; ++y)
-        for (int x = 0; x < size.width; ++x)
-            mosaic.at<std::uint8_t>(y, x) = (y % 2 == 0 && x % 2 == 0) ? bgr[2] : (y % 2 == 1 && x % 2 == 1) ? bgr[0] : bgr[1];
-    return mosaic;
-}
-
-const cv::Vec3b kRed(0, 0, 255);
-const cv::Vec3b kBlue(255, 0, 0);
-
-// A RAW16 RGGB frame: the left camera sees red, the right one blue; right in the first byte.
-FakeFrame stereoFrame(std::uint64_t timestampUs, Dc1394ImageSize size = {16, 12})
-{
-    const cv::Size cvSize(int(size.width), int(size.height));
-    const cv::Mat right = mosaicOf(kBlue, cvSize);
-    const cv::Mat left = mosaicOf(kRed, cvSize);
-    FakeFrame frame;
-    frame.width = size.width;
-    frame.height = size.height;
-    frame.timestampUs = timestampUs;
-    frame.bytes.resize(right.total() * 2);
-    for (std::size_t i = 0; i < right.total(); ++i) {
-        frame.bytes[2 * i] = right.data[i];
-        frame.bytes[2 * i + 1] = left.data[i];
-    }
-    return frame;
-}
-
-// Records what the camera tells its listener, from whichever thread.
-struct StatusLog {
-    std::mutex mutex;
-    std::vector<SourceStatus> entries;
-
-    FrameSource::StatusListener listener()
-    {
-        return [this](const SourceStatus &status) {
-            const std::lock_guard lock(mutex);
-            entries.push_back(status);
-        };
-    }
-    std::vector<SourceState> states()
-    {
-        const std::lock_guard lock(mutex);
-        std::vector<SourceState> out;
-        for (const auto &e : entries)
-            out.push_back(e.state);
-        return out;
-    }
-    bool has(SourceState state, const std::string &words)
-    {
-        const std::lock_guard lock(mutex);
-        return std::any_of(entries.begin(), entries.end(), [&](const SourceStatus &s) {
-            return s.state == state && s.message.find(words) != std::string::npos;
-        });
-    }
-};
-
-// Index of the first `state` at or after `from`, or -1.
-int indexOf(const std::vector<SourceState> &states, SourceState state, int from = 0)
-{
-    for (int i = from; i < int(states.size()); ++i)
-        if (states[std::size_t(i)] == state)
-            return i;
-    return -1;
-}
-
-Bumblebee2Options optionsFor(std::shared_ptr<FakeDc1394Bus> bus)
-{
-    Bumblebee2Options options;
-    options.bus = std::move(bus);
-    options.initialBackoff = 20ms;
-    options.maxBackoff = 80ms;
-    return options;
-}
-
-bool contains(const std::string &text, const char *words)
-{
-    return text.find(words) != std::string::npos;
-}
 
 } // namespace
 
@@ -404,32 +53,6 @@ private slots:
         QVERIFY(m_cache.isValid());
         // Set before any thread runs; QStandardPaths reads it on every call.
         qputenv("XDG_CACHE_HOME", m_cache.path().toLocal8Bit());
-    }
-
-    void guidText_data()
-    {
-        QTest::addColumn<QString>("text");
-        QTest::addColumn<bool>("valid");
-        QTest::addColumn<quint64>("guid");
-        QTest::newRow("16 hex digits") << "00b09d0100a1b2c3" << true << quint64(kGuid);
-        QTest::newRow("0x prefix, capitals") << "0x00B09D0100A1B2C3" << true << quint64(kGuid);
-        QTest::newRow("short form") << "a1b2c3" << true << quint64(0xa1b2c3);
-        QTest::newRow("17 digits") << "100b09d0100a1b2c3" << false << quint64(0);
-        QTest::newRow("not hex") << "00b09d0100a1b2cz" << false << quint64(0);
-        QTest::newRow("empty") << "" << false << quint64(0);
-    }
-
-    void guidText()
-    {
-        QFETCH(QString, text);
-        QFETCH(bool, valid);
-        QFETCH(quint64, guid);
-        const auto parsed = Bumblebee2Camera::parseGuid(text.toStdString());
-        QCOMPARE(parsed.has_value(), valid);
-        if (valid) {
-            QCOMPARE(quint64(*parsed), guid);
-            QCOMPARE(Bumblebee2Camera::parseGuid(Bumblebee2Camera::formatGuid(*parsed)), parsed);
-        }
     }
 
     void noCamera_data()
@@ -455,58 +78,6 @@ private slots:
         QVERIFY(indexOf(states, SourceState::Searching) == 0);
         QVERIFY(indexOf(states, SourceState::Failed) == 1);
         QVERIFY(camera.status().state == SourceState::Failed);
-    }
-
-    void chooseCamera_data()
-    {
-        QTest::addColumn<QStringList>("models");
-        QTest::addColumn<QString>("guid");
-        QTest::addColumn<bool>("opens");
-        QTest::addColumn<quint64>("chosen");
-        QTest::addColumn<QStringList>("messageWords");
-        const QStringList two = {"Bumblebee2 BB2-08S2C", "Bumblebee2 BB2-03S2M"};
-        QTest::newRow("one Bumblebee2, no GUID: taken") << QStringList{"Bumblebee2 BB2-08S2C"} << QString() << true
-                                                        << quint64(kGuid) << QStringList();
-        QTest::newRow("a Bumblebee2 beside another camera: the Bumblebee2")
-            << QStringList{"Dragonfly2 DR2-HIBW", "BB2-03S2C"} << QString() << true << quint64(kOtherGuid) << QStringList();
-        QTest::newRow("two Bumblebee2, no GUID: refused, both listed")
-            << two << QString() << false << quint64(0)
-            << QStringList{"no GUID", "00b09d0100a1b2c3", "Bumblebee2 BB2-08S2C", "00b09d0100d4e5f6", "Bumblebee2 BB2-03S2M"};
-        QTest::newRow("two Bumblebee2, GUID of the second") << two << "00b09d0100d4e5f6" << true << quint64(kOtherGuid) << QStringList();
-        QTest::newRow("GUID not on the bus: refused, what is there listed")
-            << two << "0123456789abcdef" << false << quint64(0)
-            << QStringList{"0123456789abcdef", "00b09d0100a1b2c3", "00b09d0100d4e5f6"};
-        QTest::newRow("no Bumblebee2 at all: refused, listed")
-            << QStringList{"Dragonfly2 DR2-HIBW", "Flea2 FL2-08S2C"} << QString() << false << quint64(0)
-            << QStringList{"no Bumblebee2", "Dragonfly2 DR2-HIBW", "Flea2 FL2-08S2C"};
-    }
-
-    void chooseCamera()
-    {
-        QFETCH(QStringList, models);
-        QFETCH(QString, guid);
-        QFETCH(bool, opens);
-        QFETCH(quint64, chosen);
-        QFETCH(QStringList, messageWords);
-        auto bus = bumblebeeBus();
-        bus->cameras.clear();
-        const std::uint64_t guids[] = {kGuid, kOtherGuid};
-        for (qsizetype i = 0; i < models.size(); ++i)
-            bus->cameras.push_back({guids[i], 0, "Point Grey Research", models[i].toStdString()});
-        Bumblebee2Options options = optionsFor(bus);
-        if (!guid.isEmpty())
-            options.guid = Bumblebee2Camera::parseGuid(guid.toStdString());
-        Bumblebee2Camera camera(options);
-        const auto opened = camera.open();
-        QCOMPARE(bool(opened), opens);
-        if (opens) {
-            QCOMPARE(quint64(bus->openGuid()), chosen);
-            QCOMPARE(quint64(camera.guid()), chosen);
-        } else {
-            for (const QString &word : messageWords)
-                QVERIFY2(contains(opened.error(), word.toUtf8().constData()), opened.error().c_str());
-            QCOMPARE(quint64(bus->openGuid()), quint64(0));
-        }
     }
 
     // Format7 mode 3 at the camera's full size, the packet size that gives the frame rate
@@ -553,6 +124,53 @@ private slots:
         QCOMPARE(pair->left.size(), cv::Size(int(width), int(height)));
     }
 
+    // Which camera comes first in each 16-bit pixel is what the camera reports in 0x1048 after
+    // the driver asks for Point Grey's little-endian order, not what the driver assumes.
+    void byteOrder_data()
+    {
+        QTest::addColumn<quint32>("initial"); // 0: no such register
+        QTest::addColumn<bool>("ignoresWrites");
+        QTest::addColumn<bool>("swap");
+        QTest::addColumn<bool>("leftIsLeft");
+        QTest::addColumn<QString>("warning");
+        const QString stuck = "^IMAGE_DATA_FORMAT \\(0x1048\\) reads 0x80000001 after 0x80000000 was written: big-endian, left camera first$";
+        QTest::newRow("was big-endian, takes the write: right camera first") << 0x80000001u << false << false << true << QString();
+        QTest::newRow("little-endian already") << 0x80000000u << false << false << true << QString();
+        QTest::newRow("little-endian, ignores the write") << 0x80000000u << true << false << true << QString();
+        QTest::newRow("big-endian, ignores the write: read back, left camera first")
+            << 0x80000001u << true << false << true << stuck;
+        QTest::newRow("big-endian, ignores the write, swapLeftRight on top") << 0x80000001u << true << true << false << stuck;
+        QTest::newRow("no IMAGE_DATA_FORMAT register: right camera first")
+            << 0u << false << false << true << "^camera has no IMAGE_DATA_FORMAT register";
+    }
+
+    void byteOrder()
+    {
+        QFETCH(quint32, initial);
+        QFETCH(bool, ignoresWrites);
+        QFETCH(bool, swap);
+        QFETCH(bool, leftIsLeft);
+        QFETCH(QString, warning);
+        auto bus = bumblebeeBus();
+        if (initial == 0)
+            bus->registers.erase(kImageDataFormatRegister);
+        else
+            bus->registers[kImageDataFormatRegister] = initial;
+        if (ignoresWrites)
+            bus->registersIgnoringWrites.insert(kImageDataFormatRegister);
+        Bumblebee2Options options = optionsFor(bus);
+        options.swapLeftRight = swap;
+        Bumblebee2Camera camera(options);
+        if (!warning.isEmpty())
+            QTest::ignoreMessage(QtWarningMsg, QRegularExpression(warning));
+        QVERIFY(camera.open());
+        bus->push(stereoFrame(1)); // the fake camera interleaves it in the order it holds
+        const auto pair = camera.grab(1s);
+        QVERIFY2(pair, pair ? "" : pair.error().message.c_str());
+        QCOMPARE(pair->left.at<cv::Vec3b>(6, 8), leftIsLeft ? kRed : kBlue);
+        QCOMPARE(pair->right.at<cv::Vec3b>(6, 8), leftIsLeft ? kBlue : kRed);
+    }
+
     void framesStream_data()
     {
         QTest::addColumn<bool>("swap");
@@ -572,9 +190,8 @@ private slots:
         QVERIFY(camera.open());
         QVERIFY(camera.status().state == SourceState::Streaming);
         const std::uint64_t stamps[] = {1'700'000'000'000'000ull, 1'700'000'000'020'833ull, 1'700'000'000'041'666ull};
-        for (std::uint64_t stamp : stamps)
-            bus->push(stereoFrame(stamp));
         for (int i = 0; i < 3; ++i) {
+            bus->push(stereoFrame(stamps[i]));
             const auto pair = camera.grab(1s);
             QVERIFY2(pair, pair ? "" : pair.error().message.c_str());
             QCOMPARE(pair->sequence, (long long)i);
@@ -585,8 +202,66 @@ private slots:
             QCOMPARE(pair->right.at<cv::Vec3b>(6, 8), swap ? kRed : kBlue);
             QVERIFY(!bus->frameOutstanding()); // the DMA buffer went back at once
         }
+        QCOMPARE(camera.framesSkipped(), 0LL); // a consumer that keeps up skips nothing
         QVERIFY(indexOf(log.states(), SourceState::Searching) == 0);
         QVERIFY(indexOf(log.states(), SourceState::Streaming) == 1);
+    }
+
+    // A consumer slower than the camera gets the newest frame in the DMA ring, not the oldest;
+    // the older ones go back to the ring at once and are counted.
+    void newestFrame_data()
+    {
+        QTest::addColumn<quint32>("ring");
+        QTest::addColumn<bool>("reportsFramesBehind");
+        QTest::addColumn<QList<int>>("corrupt"); // which of the five frames, from 1
+        QTest::addColumn<qint64>("newest");
+        QTest::addColumn<qint64>("skipped");
+        QTest::addColumn<qint64>("lostByRing");
+        QTest::newRow("5 frames since the last grab, ring of 8: the 5th, 4 skipped")
+            << 8u << true << QList<int>{} << 5LL << 4LL << 0LL;
+        QTest::newRow("juju's frames_behind of 0: drained all the same") << 8u << false << QList<int>{} << 5LL << 4LL << 0LL;
+        QTest::newRow("the newest corrupt: the 4th, never the corrupt one") << 8u << true << QList<int>{5} << 4LL << 4LL << 0LL;
+        QTest::newRow("corrupt 3rd and 5th: the 4th") << 8u << false << QList<int>{3, 5} << 4LL << 4LL << 0LL;
+        QTest::newRow("ring of 4 full: the newest it holds, the 5th lost by the DMA")
+            << 4u << true << QList<int>{} << 4LL << 3LL << 1LL;
+    }
+
+    void newestFrame()
+    {
+        QFETCH(quint32, ring);
+        QFETCH(bool, reportsFramesBehind);
+        QFETCH(QList<int>, corrupt);
+        QFETCH(qint64, newest);
+        QFETCH(qint64, skipped);
+        QFETCH(qint64, lostByRing);
+        auto bus = bumblebeeBus();
+        bus->reportsFramesBehind = reportsFramesBehind;
+        Bumblebee2Options options = optionsFor(bus);
+        options.dmaBuffers = ring;
+        Bumblebee2Camera camera(options);
+        QVERIFY(camera.open());
+        for (int i = 1; i <= 5; ++i) {
+            FakeFrame frame = stereoFrame(std::uint64_t(i));
+            frame.corrupt = corrupt.contains(i);
+            bus->push(frame);
+        }
+        QCOMPARE(qint64(bus->framesLostToFullRing()), lostByRing);
+
+        const auto pair = camera.grab(1s);
+        QVERIFY2(pair, pair ? "" : pair.error().message.c_str());
+        QCOMPARE(qint64(pair->timestampUs), newest);
+        QCOMPARE(pair->left.at<cv::Vec3b>(6, 8), kRed);
+        QCOMPARE(pair->right.at<cv::Vec3b>(6, 8), kBlue);
+        QCOMPARE(qint64(camera.framesSkipped()), skipped);
+        QVERIFY(!bus->frameOutstanding()); // every buffer went back
+
+        // Caught up: a single new frame comes as it is, and nothing more is skipped.
+        bus->push(stereoFrame(6));
+        const auto next = camera.grab(1s);
+        QVERIFY2(next, next ? "" : next.error().message.c_str());
+        QCOMPARE(next->timestampUs, std::int64_t(6));
+        QCOMPARE(next->sequence, 1LL);
+        QCOMPARE(qint64(camera.framesSkipped()), skipped);
     }
 
     void mono()
@@ -596,10 +271,8 @@ private slots:
         QVERIFY(camera.open());
         QVERIFY(bus->coding() == Dc1394Coding::Mono16);
         FakeFrame frame = stereoFrame(5);
-        for (std::size_t i = 0; i < frame.bytes.size(); i += 2) {
-            frame.bytes[i] = 40;     // right
-            frame.bytes[i + 1] = 90; // left
-        }
+        frame.left.setTo(90);
+        frame.right.setTo(40);
         bus->push(frame);
         const auto pair = camera.grab(1s);
         QVERIFY2(pair, pair ? "" : pair.error().message.c_str());
@@ -650,24 +323,31 @@ private slots:
         Bumblebee2Camera camera(optionsFor(bus));
         QVERIFY(camera.open());
         FakeFrame bad = stereoFrame(100);
-        if (damage == 0)
+        if (damage == 0) {
             bad.corrupt = true;
-        else if (damage == 1)
+        } else if (damage == 1) {
             bad.width = 8;
-        else
-            bad.bytes.resize(bad.bytes.size() / 2);
+        } else {
+            bad.left = bad.left.rowRange(0, 6).clone();
+            bad.right = bad.right.rowRange(0, 6).clone();
+        }
+        // Alone in the ring: the grab fails, and the buffer goes back.
         bus->push(bad);
-        bus->push(stereoFrame(200));
-
         const auto first = camera.grab(1s);
         QVERIFY(!first);
         QVERIFY(first.error().kind == GrabError::Kind::Failed);
         QVERIFY2(contains(first.error().message, "corrupt frame"), first.error().message.c_str());
         QVERIFY(!bus->frameOutstanding());
+        // Behind a good frame: passed over for it.
+        bus->push(stereoFrame(200));
+        bad.timestampUs = 300;
+        bus->push(bad);
         const auto second = camera.grab(1s);
         QVERIFY2(second, second ? "" : second.error().message.c_str());
         QCOMPARE(second->timestampUs, std::int64_t(200));
         QCOMPARE(second->sequence, 0LL);
+        QCOMPARE(camera.framesSkipped(), 1LL);
+        QVERIFY(!bus->frameOutstanding());
         QVERIFY(camera.status().state == SourceState::Streaming);
     }
 

@@ -1,19 +1,19 @@
 #include "core/capture/dc1394/Bumblebee2Camera.h"
 
 #include "core/capture/dc1394/Bumblebee2FactoryCalibration.h"
+#include "core/capture/dc1394/Bumblebee2Features.h"
 #include "core/capture/dc1394/Bumblebee2Registers.h"
 #include "core/capture/dc1394/BumblebeeImage.h"
 #include "core/capture/dc1394/Dc1394Bus.h"
+#include "core/capture/dc1394/Dc1394CameraList.h"
 #include "core/capture/dc1394/Dc1394Log.h"
 #include "core/capture/dc1394/LibDc1394Bus.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <condition_variable>
-#include <cstdio>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <poll.h>
@@ -27,42 +27,6 @@ Q_LOGGING_CATEGORY(lcDc1394, "stereoavoid.capture.dc1394", QtInfoMsg)
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string noCameraMessage()
-{
-    return "dc1394: no camera found on the IEEE-1394 bus (is the Bumblebee2 plugged in and powered, and /dev/fw* readable?)";
-}
-
-bool containsIgnoringCase(std::string_view text, std::string_view word)
-{
-    return std::search(text.begin(), text.end(), word.begin(), word.end(), [](char a, char b) {
-               return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
-           }) != text.end();
-}
-
-bool isBumblebee2(const Dc1394CameraId &id)
-{
-    return containsIgnoringCase(id.model, "Bumblebee2") || containsIgnoringCase(id.model, "BB2");
-}
-
-std::string describeCamera(const Dc1394CameraId &id)
-{
-    std::string text = Bumblebee2Camera::formatGuid(id.guid) + " (";
-    text += id.vendor.empty() ? std::string() : id.vendor + " ";
-    text += id.model.empty() ? std::string("unknown model") : id.model;
-    return text + ")";
-}
-
-std::string describeCameras(const std::vector<Dc1394CameraId> &cameras)
-{
-    std::string text;
-    for (const Dc1394CameraId &id : cameras) {
-        if (!text.empty())
-            text += ", ";
-        text += describeCamera(id);
-    }
-    return text;
-}
 
 } // namespace
 
@@ -100,7 +64,7 @@ public:
         m_consecutiveFailures = 0;
         m_attempts = 0;
         m_backoff = m_options.initialBackoff;
-        return connectLocked(m_options.guid);
+        return connectLocked(m_options.guid, SettingsRefusal::FailsOpen);
     }
 
     void close()
@@ -172,10 +136,10 @@ public:
                 return failureLocked(GrabError::Kind::Failed, "dc1394: " + m_originGuid + ": capture device lost", statuses);
             }
 
-            auto dequeued = m_bus->dequeuePoll();
-            if (!dequeued)
-                return failureLocked(GrabError::Kind::Failed, dequeued.error(), statuses);
-            if (!*dequeued) {
+            auto newest = drainToNewestLocked(statuses);
+            if (!newest)
+                return std::unexpected(newest.error());
+            if (!*newest) {
                 // Readable but nothing complete yet: wait again for what is left of the timeout.
                 if (Clock::now() >= deadline) {
                     return failureLocked(GrabError::Kind::Timeout,
@@ -186,22 +150,11 @@ public:
                 continue;
             }
 
-            const Dc1394Frame frame = **dequeued;
-            const std::string problem = checkFrameLocked(frame);
-            if (problem.empty())
-                m_raw.assign(frame.image, frame.image + frameBytesLocked());
-            // The DMA buffer goes back to the ring at once, whatever the frame held.
-            auto enqueued = m_bus->enqueue(frame);
-            if (!problem.empty())
-                return failureLocked(GrabError::Kind::Failed, problem, statuses);
-            if (!enqueued)
-                return failureLocked(GrabError::Kind::Failed, enqueued.error(), statuses);
-
             const BumblebeeDecodeOptions decode = m_decode;
             const cv::Size size = m_size;
             CapturedPair pair;
             pair.origin = m_origin;
-            pair.timestampUs = static_cast<std::int64_t>(frame.timestampUs);
+            pair.timestampUs = static_cast<std::int64_t>(**newest);
             lock.unlock();
 
             // Decoding touches only this thread's buffers: close() need not wait for it.
@@ -244,6 +197,39 @@ public:
         return m_guid;
     }
 
+    long long framesSkipped() const { return m_skipped.load(); }
+
+    // Called from the window's thread: the device mutex is free while the grab thread waits in
+    // poll() or decodes, so these run between its short bus calls.
+    std::vector<CameraFeatureState> features()
+    {
+        const std::lock_guard lock(m_mutex);
+        std::vector<CameraFeatureState> states;
+        for (CameraFeature feature : kCameraFeatures) {
+            if (streamingLocked()) {
+                states.push_back(readBumblebee2Feature(*m_bus, feature, m_colourStream));
+            } else {
+                CameraFeatureState state;
+                state.feature = feature;
+                state.unavailableReason = notStreamingLocked();
+                states.push_back(std::move(state));
+            }
+        }
+        return states;
+    }
+
+    std::expected<void, std::string> setFeature(CameraFeature feature, const CameraFeatureValue &value)
+    {
+        const std::lock_guard lock(m_mutex);
+        if (!streamingLocked())
+            return std::unexpected(std::string(bumblebee2FeatureName(feature)) + ": " + notStreamingLocked());
+        if (auto set = setBumblebee2Feature(*m_bus, feature, value, m_colourStream); !set)
+            return set;
+        // Kept, so that a reconnection puts it back.
+        bumblebee2Setting(m_settings, feature) = value;
+        return {};
+    }
+
 private:
     enum class Link { Streaming, Reconnecting, Failed };
 
@@ -252,7 +238,78 @@ private:
         return std::unexpected(GrabError{GrabError::Kind::EndOfStream, "dc1394: closed"});
     }
 
+    // A refused setting ends the first open (the user named it); after a reconnection it is only
+    // logged, since the same settings were accepted before and the stream matters more.
+    enum class SettingsRefusal { FailsOpen, Logged };
+
     std::size_t frameBytesLocked() const { return std::size_t(m_size.width) * std::size_t(m_size.height) * 2; }
+
+    bool streamingLocked() const { return m_transmitting && m_link == Link::Streaming && !m_stop; }
+
+    std::string notStreamingLocked() const
+    {
+        if (m_link == Link::Reconnecting)
+            return "the camera is reconnecting (" + m_failure + ")";
+        if (m_link == Link::Failed)
+            return m_failure;
+        return "the camera is not open";
+    }
+
+    // Takes every filled buffer off the DMA ring and keeps the newest good one: POLL hands out
+    // the oldest first, so a consumer slower than the camera would otherwise fall ever further
+    // behind. Older buffers go back at once and count as skipped; a corrupt frame is never the one
+    // kept. Drains until POLL has nothing, since juju reports frames_behind as 0. Gives the kept
+    // frame's timestamp (its pixels in m_raw), or nothing when no frame was complete.
+    std::expected<std::optional<std::uint64_t>, GrabError> drainToNewestLocked(Statuses &statuses)
+    {
+        std::optional<Dc1394Frame> kept;
+        std::string corruption; // the last corrupt frame's, for when no good one came
+        std::string failure;
+        long long passedOver = 0;
+        // Enough for the whole ring twice: frames cannot arrive as fast as they are dequeued.
+        const std::uint32_t limit = 2 * m_ringSize + 1;
+        for (std::uint32_t taken = 0; taken < limit && failure.empty(); ++taken) {
+            auto dequeued = m_bus->dequeuePoll();
+            if (!dequeued) {
+                failure = dequeued.error();
+                break;
+            }
+            if (!*dequeued)
+                break;
+            const Dc1394Frame frame = **dequeued;
+            std::optional<Dc1394Frame> older;
+            if (std::string problem = checkFrameLocked(frame); problem.empty()) {
+                older = std::exchange(kept, frame);
+            } else {
+                corruption = std::move(problem);
+                older = frame;
+            }
+            if (older) {
+                ++passedOver;
+                if (auto back = m_bus->enqueue(*older); !back)
+                    failure = back.error();
+            }
+        }
+        std::optional<std::uint64_t> timestamp;
+        if (kept) {
+            m_raw.assign(kept->image, kept->image + frameBytesLocked());
+            timestamp = kept->timestampUs;
+            if (auto back = m_bus->enqueue(*kept); !back && failure.empty())
+                failure = back.error();
+        }
+        if (!failure.empty())
+            return failureLocked(GrabError::Kind::Failed, failure, statuses);
+        if (!kept) {
+            if (!corruption.empty())
+                return failureLocked(GrabError::Kind::Failed, corruption, statuses);
+            return std::optional<std::uint64_t>{};
+        }
+        if (passedOver > 0) {
+            m_skipped += passedOver;
+            qCDebug(lcDc1394) << "skipped" << passedOver << "older frames for the newest";
+        }
+        return timestamp;
+    }
 
     std::string checkFrameLocked(const Dc1394Frame &frame) const
     {
@@ -306,7 +363,7 @@ private:
             }
         }
         ++m_attempts;
-        auto connected = connectLocked(m_guid);
+        auto connected = connectLocked(m_guid, SettingsRefusal::Logged);
         if (connected) {
             m_link = Link::Streaming;
             m_consecutiveFailures = 0;
@@ -332,45 +389,16 @@ private:
         return {};
     }
 
-    std::expected<Dc1394CameraId, std::string> chooseCamera(const std::vector<Dc1394CameraId> &cameras,
-                                                            std::optional<std::uint64_t> guid) const
-    {
-        if (cameras.empty())
-            return std::unexpected(noCameraMessage());
-        if (guid) {
-            const auto found = std::find_if(cameras.begin(), cameras.end(), [&](const auto &id) { return id.guid == *guid; });
-            if (found == cameras.end()) {
-                return std::unexpected("dc1394: no camera with GUID " + Bumblebee2Camera::formatGuid(*guid)
-                                       + " on the IEEE-1394 bus; found: " + describeCameras(cameras));
-            }
-            if (!isBumblebee2(*found))
-                qCWarning(lcDc1394).noquote() << "camera" << QString::fromStdString(describeCamera(*found))
-                                              << "does not call itself a Bumblebee2; using it as one";
-            return *found;
-        }
-        std::vector<Dc1394CameraId> bumblebees;
-        std::copy_if(cameras.begin(), cameras.end(), std::back_inserter(bumblebees), isBumblebee2);
-        if (bumblebees.size() == 1)
-            return bumblebees.front();
-        if (bumblebees.empty()) {
-            return std::unexpected("dc1394: no Bumblebee2 among the IEEE-1394 cameras found: " + describeCameras(cameras)
-                                   + "; choose one with dc1394:GUID");
-        }
-        return std::unexpected("dc1394: " + std::to_string(bumblebees.size())
-                               + " Bumblebee2 cameras on the IEEE-1394 bus and no GUID given: " + describeCameras(bumblebees)
-                               + "; choose one with dc1394:GUID");
-    }
-
-    std::expected<void, std::string> connectLocked(std::optional<std::uint64_t> guid)
+    std::expected<void, std::string> connectLocked(std::optional<std::uint64_t> guid, SettingsRefusal refusal)
     {
         teardownLocked();
         auto cameras = m_bus->enumerateCameras();
         if (!cameras)
-            return std::unexpected(noCameraMessage() + ": " + cameras.error());
-        auto chosen = chooseCamera(*cameras, guid);
+            return std::unexpected(noDc1394CameraMessage() + ": " + cameras.error());
+        auto chosen = chooseBumblebee2(*cameras, guid);
         if (!chosen)
             return std::unexpected(chosen.error());
-        auto started = startLocked(*chosen);
+        auto started = startLocked(*chosen, refusal);
         if (!started) {
             teardownLocked();
             return started;
@@ -378,7 +406,7 @@ private:
         return {};
     }
 
-    std::expected<void, std::string> startLocked(const Dc1394CameraId &id)
+    std::expected<void, std::string> startLocked(const Dc1394CameraId &id, SettingsRefusal refusal)
     {
         const std::string guidText = Bumblebee2Camera::formatGuid(id.guid);
         const std::string prefix = "dc1394: " + guidText + ": ";
@@ -398,12 +426,21 @@ private:
             return failed(format.error());
         m_size = format->size;
         m_decode = format->decode;
+        m_colourStream = format->coding == Dc1394Coding::Raw16;
+
+        // A camera that was unplugged comes back with its power-on defaults: the operator's
+        // settings go back in on every connection.
+        if (auto applied = applyBumblebee2Settings(*m_bus, m_settings, m_colourStream); !applied) {
+            if (refusal == SettingsRefusal::FailsOpen)
+                return failed(applied.error());
+            qCWarning(lcDc1394).noquote() << "camera setting not restored:" << QString::fromStdString(applied.error());
+        }
 
         // Once per camera: a reconnection or a reopen keeps what was read.
         if (!m_factory)
             m_factory = loadFactoryCalibration(*m_bus, m_originGuid, m_options.calibrationFolder);
 
-        if (auto capture = m_bus->setupCapture(std::max<std::uint32_t>(m_options.dmaBuffers, 2)); !capture)
+        if (auto capture = m_bus->setupCapture(m_ringSize); !capture)
             return failed(capture.error());
         m_capturing = true;
         if (auto on = m_bus->setTransmission(true); !on)
@@ -412,7 +449,7 @@ private:
         if (m_bus->captureFileDescriptor() < 0)
             return failed("no capture descriptor to wait on");
         const std::string_view sensor = toString(format->sensor);
-        qCInfo(lcDc1394).noquote() << "streaming" << QString::fromStdString(describeCamera(id)) << m_size.width << "x"
+        qCInfo(lcDc1394).noquote() << "streaming" << QString::fromStdString(describeDc1394Camera(id)) << m_size.width << "x"
                                    << m_size.height << (format->coding == Dc1394Coding::Raw16 ? "RAW16" : "MONO16")
                                    << QString::fromUtf8(sensor.data(), qsizetype(sensor.size()));
         return {};
@@ -438,6 +475,7 @@ private:
     const Bumblebee2Options m_options;
     const std::shared_ptr<Dc1394Bus> m_bus;
     const int m_wakeFd; // signalled by close(): ends a poll() on the capture descriptor
+    const std::uint32_t m_ringSize = std::max<std::uint32_t>(m_options.dmaBuffers, 2);
 
     mutable std::mutex m_mutex; // the bus and everything below, except the grab-thread buffers
     std::condition_variable m_wake;
@@ -452,6 +490,9 @@ private:
     std::string m_origin;
     cv::Size m_size;
     BumblebeeDecodeOptions m_decode;
+    bool m_colourStream = false;
+    CameraSettings m_settings = m_options.camera; // then each change accepted since
+    std::atomic<long long> m_skipped{0};
 
     Link m_link = Link::Streaming;
     int m_consecutiveFailures = 0;
@@ -478,26 +519,6 @@ Bumblebee2Camera::Bumblebee2Camera(Bumblebee2Options options)
 // already be gone when the camera is destroyed.
 Bumblebee2Camera::~Bumblebee2Camera() = default;
 
-std::optional<std::uint64_t> Bumblebee2Camera::parseGuid(std::string_view text)
-{
-    if (text.starts_with("0x") || text.starts_with("0X"))
-        text.remove_prefix(2);
-    if (text.empty() || text.size() > 16)
-        return std::nullopt;
-    std::uint64_t value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
-    if (error != std::errc() || end != text.data() + text.size())
-        return std::nullopt;
-    return value;
-}
-
-std::string Bumblebee2Camera::formatGuid(std::uint64_t guid)
-{
-    char text[20];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(guid));
-    return text;
-}
-
 std::string Bumblebee2Camera::description() const
 {
     return m_impl->description();
@@ -516,6 +537,21 @@ std::string Bumblebee2Camera::calibrationFile() const
 std::uint64_t Bumblebee2Camera::guid() const
 {
     return m_impl->guid();
+}
+
+long long Bumblebee2Camera::framesSkipped() const
+{
+    return m_impl->framesSkipped();
+}
+
+std::vector<CameraFeatureState> Bumblebee2Camera::cameraFeatures()
+{
+    return m_impl->features();
+}
+
+std::expected<void, std::string> Bumblebee2Camera::setCameraFeature(CameraFeature feature, const CameraFeatureValue &value)
+{
+    return m_impl->setFeature(feature, value);
 }
 
 std::expected<void, std::string> Bumblebee2Camera::openDevice()

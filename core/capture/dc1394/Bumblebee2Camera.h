@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/capture/CameraControls.h"
 #include "core/capture/FrameSource.h"
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace stereoavoid {
 
@@ -20,7 +22,7 @@ enum class Bumblebee2Coding {
 
 struct Bumblebee2Options {
     std::optional<std::uint64_t> guid; // none: the only Bumblebee2 on the bus
-    bool swapLeftRight = false;        // on top of the camera's documented order (right first)
+    bool swapLeftRight = false;        // on top of the order the camera reports (register 0x1048)
     Bumblebee2Coding coding = Bumblebee2Coding::Colour;
     double frameRate = 0.0; // frames per second; 0: as fast as ISO 400 carries the full frame
     std::shared_ptr<Dc1394Bus> bus; // none: the real bus (LibDc1394Bus)
@@ -35,12 +37,17 @@ struct Bumblebee2Options {
     std::chrono::milliseconds maxBackoff{8000};
     int maxReconnectAttempts = 0; // 0: keep trying
     std::uint32_t dmaBuffers = 4;
+
+    // Exposure, gain, shutter, white balance: applied on open (a refusal fails the open) and
+    // again after every reconnection, together with what setCameraFeature() changed since.
+    CameraSettings camera;
 };
 
 // The Point Grey Bumblebee2 over IEEE-1394 (libdc1394 v2): Format7 mode 3, 16-bit interleaved
-// stereo at ISO 400, POLL dequeue so that close() always ends a wait, the factory calibration
-// read from the camera's memory, and reconnection after an unplug.
-class Bumblebee2Camera final : public FrameSource
+// stereo at ISO 400, POLL dequeue so that close() always ends a wait, each grab drained to the
+// newest frame in the DMA ring, the factory calibration read from the camera's memory, its
+// features as camera controls, and reconnection after an unplug.
+class Bumblebee2Camera final : public FrameSource, public CameraControls
 {
 public:
     explicit Bumblebee2Camera(Bumblebee2Options options = {});
@@ -64,6 +71,15 @@ public:
     std::string calibrationFile() const override;
     // The opened camera's GUID, 0 before the first open.
     std::uint64_t guid() const;
+
+    // Frames the camera delivered that no grab returned, because a newer one had arrived by the
+    // time of the grab (corrupt ones passed over included); counted since construction. Any thread.
+    long long framesSkipped() const override;
+
+    CameraControls *cameraControls() override { return this; }
+    // Unavailable, with the reason, while the camera is not streaming.
+    std::vector<CameraFeatureState> cameraFeatures() override;
+    std::expected<void, std::string> setCameraFeature(CameraFeature feature, const CameraFeatureValue &value) override;
 
 protected:
     std::expected<void, std::string> openDevice() override;

@@ -19,6 +19,8 @@ constexpr std::uint32_t kPresence = 0x80000000u;           // bit 0 (IIDC number
 // IMAGE_DATA_FORMAT with bit 31 clear: Point Grey's little-endian 16-bit order, the one its own
 // stereo examples set and then read with the right camera in the first byte of each pixel.
 constexpr std::uint32_t kPgrLittleEndian = 0x80000000u;
+// Bit 31 set (0x80000001): IEEE-1394's big-endian order, which puts the left camera first.
+constexpr std::uint32_t kBigEndianBit = 0x1u;
 // PAN on, value 0: the default pair in its default order (right, left).
 constexpr std::uint32_t kPanDefaultPair = 0x82000000u;
 // IEEE-1394 isochronous cycles per second: one packet of a stream per cycle.
@@ -65,15 +67,27 @@ Dc1394Result<Bumblebee2Format> configureBumblebee2(Dc1394Bus &bus, const Bumbleb
             format.coding = Dc1394Coding::Raw16;
     }
     format.decode.pattern = format.coding == Dc1394Coding::Raw16 ? *pattern : BayerPattern::Mono;
-    format.decode.swapLeftRight = options.swapLeftRight;
 
-    // The byte order decides which camera comes first in each pixel: set, not trusted.
+    // The byte order decides which camera comes first in each pixel. It is asked for and read
+    // back: some cameras ignore the write, and what the camera says it sends is what is decoded.
+    bool leftFirst = false;
     if (auto order = bus.readControlRegister(kImageDataFormatRegister); order && (*order & kPresence)) {
         if (auto written = bus.writeControlRegister(kImageDataFormatRegister, kPgrLittleEndian); !written)
             return std::unexpected(written.error());
+        auto readBack = bus.readControlRegister(kImageDataFormatRegister);
+        if (!readBack)
+            return std::unexpected(readBack.error());
+        leftFirst = (*readBack & kBigEndianBit) != 0;
+        if (*readBack != kPgrLittleEndian) {
+            qCWarning(lcDc1394).noquote() << "IMAGE_DATA_FORMAT (0x1048) reads" << QString::fromStdString(hex32(*readBack))
+                                          << "after" << QString::fromStdString(hex32(kPgrLittleEndian)) << "was written:"
+                                          << (leftFirst ? "big-endian, left camera first" : "little-endian, right camera first");
+        }
     } else {
-        qCWarning(lcDc1394) << "camera has no IMAGE_DATA_FORMAT register: left/right order as the camera sends it";
+        qCWarning(lcDc1394) << "camera has no IMAGE_DATA_FORMAT register: taking the right camera to come first";
     }
+    format.leftFirst = leftFirst;
+    format.decode.swapLeftRight = options.swapLeftRight != leftFirst;
     if (auto pan = bus.readControlRegister(kPanRegister); pan && (*pan & kPresence)) {
         if (auto written = bus.writeControlRegister(kPanRegister, kPanDefaultPair); !written)
             return std::unexpected(written.error());

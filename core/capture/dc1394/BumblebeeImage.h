@@ -27,8 +27,8 @@ enum class BayerMethod { Nearest, Bilinear, HqLinear };
 
 struct BumblebeeDecodeOptions {
     BayerPattern pattern = BayerPattern::Mono; // Mono: MONO16 data, two grey images
-    // The Bumblebee2 sends the right camera in the first byte of each 16-bit pixel. Set this when
-    // a camera (or a register setting) delivers the left one first.
+    // In Point Grey's little-endian order the right camera is in the first byte of each 16-bit
+    // pixel. Set this when the left one comes first (big-endian, or the user's swap).
     bool swapLeftRight = false;
     BayerMethod method = BayerMethod::Bilinear;
 };

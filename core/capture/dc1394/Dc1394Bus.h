@@ -48,7 +48,33 @@ struct Dc1394Frame {
     std::uint32_t height = 0;
     std::uint64_t timestampUs = 0; // when the frame reached the ring buffer (unix time, microseconds)
     bool corrupt = false; // dc1394_capture_is_frame_corrupt
+    // dc1394video_frame_t::frames_behind: filled buffers still waiting after this one. The juju
+    // backend (every current Linux) always says 0, so only an empty POLL proves the ring drained.
+    std::uint32_t framesBehind = 0;
     void *handle = nullptr; // the bus's own frame record, handed back to enqueue()
+};
+
+// The IIDC features the operator tunes (DC1394_FEATURE_EXPOSURE, _GAIN, _SHUTTER, _WHITE_BALANCE).
+enum class Dc1394Feature { Exposure, Gain, Shutter, WhiteBalance };
+
+// dc1394_feature_get: what one feature can do and where it stands now.
+struct Dc1394FeatureInfo {
+    bool present = false;
+    bool hasAuto = false;   // DC1394_FEATURE_MODE_AUTO among its modes
+    bool hasManual = false; // DC1394_FEATURE_MODE_MANUAL among its modes
+    bool automatic = false; // the current mode is AUTO
+    bool switchable = false; // on_off_capable: it can be powered off, and may be off
+    bool on = true;
+    std::uint32_t minimum = 0; // register units
+    std::uint32_t maximum = 0;
+    std::uint32_t value = 0;  // white balance: the U/B value
+    std::uint32_t value2 = 0; // white balance only: the V/R value
+    // Absolute control: a value in physical units (exposure EV, gain dB, shutter s).
+    bool absoluteCapable = false;
+    bool absoluteOn = false;
+    float absoluteMinimum = 0.0f;
+    float absoluteMaximum = 0.0f;
+    float absoluteValue = 0.0f;
 };
 
 class Dc1394Bus
@@ -88,6 +114,21 @@ public:
     virtual Dc1394Result<> enqueue(const Dc1394Frame &frame) = 0;
     // dc1394_video_set_transmission.
     virtual Dc1394Result<> setTransmission(bool on) = 0;
+
+    // Features of the open camera.
+    virtual Dc1394Result<Dc1394FeatureInfo> featureInfo(Dc1394Feature feature) = 0;
+    // dc1394_feature_set_power.
+    virtual Dc1394Result<> setFeaturePower(Dc1394Feature feature, bool on) = 0;
+    // dc1394_feature_set_mode(DC1394_FEATURE_MODE_AUTO or _MANUAL).
+    virtual Dc1394Result<> setFeatureAutomatic(Dc1394Feature feature, bool automatic) = 0;
+    // dc1394_feature_set_absolute_control: whether the camera takes absolute or register values.
+    virtual Dc1394Result<> setFeatureAbsoluteControl(Dc1394Feature feature, bool on) = 0;
+    // dc1394_feature_set_value, in register units (not for white balance).
+    virtual Dc1394Result<> setFeatureValue(Dc1394Feature feature, std::uint32_t value) = 0;
+    // dc1394_feature_set_absolute_value, in the feature's physical unit.
+    virtual Dc1394Result<> setFeatureAbsoluteValue(Dc1394Feature feature, float value) = 0;
+    // dc1394_feature_whitebalance_set_value.
+    virtual Dc1394Result<> setWhiteBalance(std::uint32_t ubValue, std::uint32_t vrValue) = 0;
 };
 
 } // namespace stereoavoid

@@ -30,6 +30,22 @@ std::string notOpen()
     return "dc1394: no camera open";
 }
 
+dc1394feature_t toLibFeature(Dc1394Feature feature)
+{
+    switch (feature) {
+    case Dc1394Feature::Exposure: return DC1394_FEATURE_EXPOSURE;
+    case Dc1394Feature::Gain: return DC1394_FEATURE_GAIN;
+    case Dc1394Feature::Shutter: return DC1394_FEATURE_SHUTTER;
+    case Dc1394Feature::WhiteBalance: return DC1394_FEATURE_WHITE_BALANCE;
+    }
+    return DC1394_FEATURE_EXPOSURE;
+}
+
+std::string featureCall(const char *what, Dc1394Feature feature)
+{
+    return std::string(what) + " " + dc1394_feature_get_string(toLibFeature(feature)) + " failed";
+}
+
 } // namespace
 
 struct LibDc1394Bus::Handles {
@@ -230,6 +246,7 @@ Dc1394Result<std::optional<Dc1394Frame>> LibDc1394Bus::dequeuePoll()
     out.height = frame->size[1];
     out.timestampUs = frame->timestamp;
     out.corrupt = dc1394_capture_is_frame_corrupt(m_handles->camera, frame) == DC1394_TRUE;
+    out.framesBehind = frame->frames_behind;
     out.handle = frame;
     return std::optional<Dc1394Frame>{out};
 }
@@ -248,6 +265,93 @@ Dc1394Result<> LibDc1394Bus::setTransmission(bool on)
         return std::unexpected(notOpen());
     return check(on ? "starting transmission failed" : "stopping transmission failed",
                  dc1394_video_set_transmission(m_handles->camera, on ? DC1394_ON : DC1394_OFF));
+}
+
+Dc1394Result<Dc1394FeatureInfo> LibDc1394Bus::featureInfo(Dc1394Feature feature)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    // dc1394_feature_get reads presence, modes, boundaries, the value (both halves for white
+    // balance) and, when the feature has them, the absolute boundaries, value and switch.
+    dc1394feature_info_t info{};
+    info.id = toLibFeature(feature);
+    const dc1394error_t error = dc1394_feature_get(m_handles->camera, &info);
+    if (error != DC1394_SUCCESS)
+        return std::unexpected(describe(featureCall("reading", feature).c_str(), error));
+    Dc1394FeatureInfo out;
+    out.present = info.available == DC1394_TRUE;
+    if (!out.present)
+        return out;
+    for (std::uint32_t i = 0; i < info.modes.num && i < DC1394_FEATURE_MODE_NUM; ++i) {
+        out.hasAuto = out.hasAuto || info.modes.modes[i] == DC1394_FEATURE_MODE_AUTO;
+        out.hasManual = out.hasManual || info.modes.modes[i] == DC1394_FEATURE_MODE_MANUAL;
+    }
+    out.automatic = info.current_mode == DC1394_FEATURE_MODE_AUTO;
+    out.switchable = info.on_off_capable == DC1394_TRUE;
+    out.on = !out.switchable || info.is_on == DC1394_ON;
+    out.minimum = info.min;
+    out.maximum = info.max;
+    if (feature == Dc1394Feature::WhiteBalance) {
+        out.value = info.BU_value;
+        out.value2 = info.RV_value;
+    } else {
+        out.value = info.value;
+    }
+    out.absoluteCapable = info.absolute_capable == DC1394_TRUE;
+    if (out.absoluteCapable) {
+        out.absoluteOn = info.abs_control == DC1394_ON;
+        out.absoluteMinimum = info.abs_min;
+        out.absoluteMaximum = info.abs_max;
+        out.absoluteValue = info.abs_value;
+    }
+    return out;
+}
+
+Dc1394Result<> LibDc1394Bus::setFeaturePower(Dc1394Feature feature, bool on)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check(featureCall(on ? "switching on" : "switching off", feature).c_str(),
+                 dc1394_feature_set_power(m_handles->camera, toLibFeature(feature), on ? DC1394_ON : DC1394_OFF));
+}
+
+Dc1394Result<> LibDc1394Bus::setFeatureAutomatic(Dc1394Feature feature, bool automatic)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check(featureCall(automatic ? "setting auto mode of" : "setting manual mode of", feature).c_str(),
+                 dc1394_feature_set_mode(m_handles->camera, toLibFeature(feature),
+                                         automatic ? DC1394_FEATURE_MODE_AUTO : DC1394_FEATURE_MODE_MANUAL));
+}
+
+Dc1394Result<> LibDc1394Bus::setFeatureAbsoluteControl(Dc1394Feature feature, bool on)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check(featureCall("switching absolute control of", feature).c_str(),
+                 dc1394_feature_set_absolute_control(m_handles->camera, toLibFeature(feature), on ? DC1394_ON : DC1394_OFF));
+}
+
+Dc1394Result<> LibDc1394Bus::setFeatureValue(Dc1394Feature feature, std::uint32_t value)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check(featureCall("setting", feature).c_str(), dc1394_feature_set_value(m_handles->camera, toLibFeature(feature), value));
+}
+
+Dc1394Result<> LibDc1394Bus::setFeatureAbsoluteValue(Dc1394Feature feature, float value)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check(featureCall("setting the absolute value of", feature).c_str(),
+                 dc1394_feature_set_absolute_value(m_handles->camera, toLibFeature(feature), value));
+}
+
+Dc1394Result<> LibDc1394Bus::setWhiteBalance(std::uint32_t ubValue, std::uint32_t vrValue)
+{
+    if (!m_handles->camera)
+        return std::unexpected(notOpen());
+    return check("setting White Balance failed", dc1394_feature_whitebalance_set_value(m_handles->camera, ubValue, vrValue));
 }
 
 } // namespace stereoavoid

@@ -36,6 +36,14 @@ public:
     Dc1394Result<> enqueue(const Dc1394Frame &frame) override;
     Dc1394Result<> setTransmission(bool on) override;
 
+    Dc1394Result<Dc1394FeatureInfo> featureInfo(Dc1394Feature feature) override;
+    Dc1394Result<> setFeaturePower(Dc1394Feature feature, bool on) override;
+    Dc1394Result<> setFeatureAutomatic(Dc1394Feature feature, bool automatic) override;
+    Dc1394Result<> setFeatureAbsoluteControl(Dc1394Feature feature, bool on) override;
+    Dc1394Result<> setFeatureValue(Dc1394Feature feature, std::uint32_t value) override;
+    Dc1394Result<> setFeatureAbsoluteValue(Dc1394Feature feature, float value) override;
+    Dc1394Result<> setWhiteBalance(std::uint32_t ubValue, std::uint32_t vrValue) override;
+
 private:
     struct Handles;
     std::unique_ptr<Handles> m_handles;
