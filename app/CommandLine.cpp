@@ -1,5 +1,6 @@
 #include "app/CommandLine.h"
 
+#include "core/capture/SourceFactory.h"
 #include "core/settings/ParameterTable.h"
 #include "core/settings/ProfileFile.h"
 #include "core/settings/SettingsCheck.h"
@@ -87,6 +88,16 @@ constexpr OptionRow kOptions[] = {
     {"profile", "FILE",
      "Start from the settings of a profile (JSON saved by the tuning panel, or a Point Grey Triclops .cal file's "
      "stored stereo settings); options given on the command line override it."},
+    {"list-cameras", "",
+     "List the cameras on this machine, one per line as SPEC  MODEL (VENDOR), where SPEC is what --source takes; "
+     "\"no camera found\" when there is none."},
+    {"exposure", "auto|V",
+     "Camera exposure: auto, or a value in the camera's own units and range (dc1394 and v4l2 cameras only)."},
+    {"gain", "auto|V", "Camera gain: auto, or a value in the camera's own units and range (dc1394 and v4l2 cameras only)."},
+    {"shutter", "auto|V",
+     "Camera shutter (integration time): auto, or a value in the camera's own units and range (dc1394 cameras)."},
+    {"white-balance", "auto|U,V",
+     "Camera white balance: auto, or the blue (U) and red (V) values in the camera's own units (dc1394; v4l2: auto)."},
     {"log-rules", "RULES", "Logging filter rules, e.g. \"stereoavoid.*.debug=true\"."},
 };
 
@@ -97,6 +108,50 @@ constexpr const char *kQtOptionsWithValue[] = {"platform", "platformpluginpath",
                                                "qwindowtitle", "style", "stylesheet", "session", "name", "title",
                                                "visual"};
 constexpr const char *kQtSwitches[] = {"reverse", "widgetcount", "nograb", "dograb", "sync"};
+
+// --exposure, --gain, --shutter and --white-balance onto the profile's camera settings, then
+// whether the source can take them. A setting is named as the option, or as the profile's key
+// when the profile gave it.
+std::expected<void, QString> cameraOptions(RunOptions &o, const QCommandLineParser &parser, const QString &profile,
+                                           bool calibrate)
+{
+    std::optional<CameraFeature> first;
+    bool firstFromProfile = false;
+    for (const CameraFeature feature : kCameraFeatures) {
+        const QString name = qs(toString(feature));
+        if (parser.isSet(name)) {
+            auto value = parseCameraFeatureValue(feature, parser.value(name).toStdString());
+            if (!value)
+                return std::unexpected(QStringLiteral("--%1: %2").arg(name, QString::fromStdString(value.error())));
+            o.settings.camera[feature] = *value;
+        }
+        if (!first && o.settings.camera[feature]) {
+            first = feature;
+            firstFromProfile = !parser.isSet(name);
+        }
+    }
+    if (!first)
+        return {};
+    QString what;
+    if (o.disparityFile)
+        what = QStringLiteral("--disparity (a given map)");
+    else if (o.leftFile)
+        what = QStringLiteral("--left/--right (a pair of files)");
+    else if (calibrate)
+        what = QStringLiteral("--calibrate (a folder of pictures)");
+    else if (auto checked = checkCameraSettings(o.sourceSpec.value_or(QStringLiteral("sample")).toStdString(),
+                                                o.settings.camera);
+             checked)
+        return {};
+    else
+        what = o.sourceSpec.value_or(QStringLiteral("sample"));
+    const QString name = firstFromProfile
+        ? QStringLiteral("profile %1, key \"camera.%2\"").arg(profile, qs(toString(*first)))
+        : QStringLiteral("--%1").arg(qs(toString(*first)));
+    return std::unexpected(
+        QStringLiteral("%1: %2 has no camera controls (only --source dc1394[:GUID] and v4l2:N cameras have)")
+            .arg(name, what));
+}
 
 } // namespace
 
@@ -201,6 +256,10 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (!m_parser.positionalArguments().isEmpty())
         return usage(QStringLiteral("unexpected argument '%1' (options start with --; see --help)")
                          .arg(m_parser.positionalArguments().constFirst()));
+    if (given("list-cameras")) {
+        o.mode = RunOptions::Mode::ListCameras;
+        return Outcome::Run;
+    }
 
     // Every option but --sweep names one thing: given twice, which one was meant is a guess.
     for (const OptionRow &row : kOptions) {
@@ -282,6 +341,8 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (int(o.disparityFile.has_value()) + int(o.leftFile.has_value()) + int(o.sourceSpec.has_value()) > 1)
         return usage(
             QStringLiteral("--source, --left/--right and --disparity are different sources; give exactly one"));
+    if (auto camera = cameraOptions(o, m_parser, given("profile") ? text("profile") : QString(), given("calibrate")); !camera)
+        return usage(camera.error());
     if (o.disparityFile && (o.calibrationFile || !o.saveRectifiedDir.isEmpty() || !o.recordDir.isEmpty()))
         return usage(QStringLiteral("--disparity decides on a given map: --calibration, --save-rectified and --record "
                                     "need stereo pairs"));

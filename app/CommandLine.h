@@ -17,9 +17,9 @@ namespace stereoavoid {
 
 // What the command line asks for.
 struct RunOptions {
-    enum class Mode { Gui, Headless, Screenshot, Calibrate };
+    enum class Mode { Gui, Headless, Screenshot, Calibrate, ListCameras };
     Mode mode = Mode::Gui;
-    Settings settings;
+    Settings settings; // settings.camera: the profile's camera settings, then --exposure, --gain, ...
     std::vector<std::string> givenParameters; // table keys set on the command line
     std::optional<QString> profileFile;       // --profile
     std::optional<QString> disparityFile; // --disparity

@@ -37,6 +37,7 @@ StartingSettings startingSettings(const RunOptions &options, const QString &last
     if (!restored)
         return {options.settings, QStringLiteral("the last run's settings were not used: %1").arg(QString::fromStdString(restored.error()))};
     Settings settings = *restored;
+    settings.camera = options.settings.camera; // a run's camera settings are the profile's and the options', never the last run's
     if (options.profileFile) {
         auto profiled = loadProfileOnto(*options.profileFile, settings);
         if (!profiled) // read once already by the command line: it changed since

@@ -127,6 +127,7 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     sourceOptions.framesPerSecond = options.framesPerSecond;
     sourceOptions.swapLeftRight = options.swapLeftRight;
     sourceOptions.calibrationFolder = options.recordDir.toStdString();
+    sourceOptions.camera = options.settings.camera; // a pair has none: refused by the command line
     std::unique_ptr<FrameSource> source;
     if (options.hasPair()) {
         source = pairSource(options.leftFile->toStdString(), options.rightFile->toStdString(), sourceOptions);

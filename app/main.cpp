@@ -4,6 +4,7 @@
 #include "app/HeadlessRun.h"
 #include "app/ScreenshotRun.h"
 #include "core/base/Version.h"
+#include "core/capture/CameraList.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
 #include "ui/SweepPlot.h"
@@ -96,6 +97,17 @@ int main(int argc, char **argv)
     if (!options.logRules.isEmpty())
         QLoggingCategory::setFilterRules(QString(options.logRules).replace(QLatin1Char(';'), QLatin1Char('\n')));
 
+    // Lists what is plugged in and ends: no application object, no display.
+    if (options.mode == RunOptions::Mode::ListCameras) {
+        const CameraSearch search = listCameras();
+        for (const std::string &problem : search.problems)
+            err << "stereo-avoid: " << QString::fromStdString(problem) << Qt::endl;
+        if (search.cameras.empty())
+            out << "no camera found" << Qt::endl;
+        for (const CameraListing &camera : search.cameras)
+            out << QString::fromStdString(formatCameraListing(camera)) << Qt::endl;
+        return ExitDone;
+    }
     if (options.mode == RunOptions::Mode::Calibrate) {
         const QCoreApplication app(argc, argv);
         setApplicationInfo();

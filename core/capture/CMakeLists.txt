@@ -2,6 +2,8 @@
 # Bumblebee2 over libdc1394 in dc1394/. The only module that links libdc1394.
 stereoavoid_add_module(capture
     SOURCES
+        CameraControls.h CameraControls.cpp
+        CameraList.h CameraList.cpp
         FrameSource.h FrameSource.cpp
         PacedClock.h PacedClock.cpp
         PairListSource.h PairListSource.cpp
@@ -18,6 +20,8 @@ stereoavoid_add_module(capture
         dc1394/Bumblebee2Registers.h dc1394/Bumblebee2Registers.cpp
         dc1394/Bumblebee2FactoryCalibration.h dc1394/Bumblebee2FactoryCalibration.cpp
         dc1394/Bumblebee2Camera.h dc1394/Bumblebee2Camera.cpp
+        dc1394/Bumblebee2Features.h dc1394/Bumblebee2Features.cpp
+        dc1394/Dc1394CameraList.h dc1394/Dc1394CameraList.cpp
     DEPENDS base calibration settings io
     PUBLIC Qt6::Core opencv_core
     PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio PkgConfig::DC1394)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/capture/CameraControls.h"
+
 #include <opencv2/core.hpp>
 
 #include <atomic>
@@ -59,6 +61,10 @@ public:
     virtual bool isLive() const { return false; }
     // A calibration that comes with the frames (the bundled sample, a recording), if any.
     virtual std::string calibrationFile() const { return {}; }
+    // Exposure, gain, shutter, white balance, for a camera that has them; none for files.
+    virtual CameraControls *cameraControls() { return nullptr; }
+    // Frames the device delivered that no grab returned (a newer one had come), since construction.
+    virtual long long framesSkipped() const { return 0; }
 
     void setStatusListener(StatusListener listener);
     SourceStatus status() const;

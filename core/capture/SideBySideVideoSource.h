@@ -6,12 +6,20 @@
 #include <opencv2/videoio.hpp>
 
 #include <mutex>
+#include <vector>
 
 namespace stereoavoid {
 
 // Side-by-side stereo from OpenCV's VideoCapture: a video file (video:FILE) or a USB stereo
 // camera through V4L2 (v4l2:N). Each frame is split in half: the left half is the left image.
-class SideBySideVideoSource : public FrameSource
+//
+// A camera has controls where the device exposes them through OpenCV's properties: exposure
+// (CAP_PROP_AUTO_EXPOSURE, CAP_PROP_EXPOSURE: V4L2's exposure time in 100 us), gain
+// (CAP_PROP_GAIN, manual only: OpenCV has no property for V4L2's automatic gain) and automatic
+// white balance (CAP_PROP_AUTO_WB; OpenCV offers V4L2 a temperature, not U,V). No shutter: a
+// V4L2 camera's shutter is its exposure time. OpenCV reports no ranges, so they are read from
+// the device (VIDIOC_QUERYCTRL). A video file has no controls.
+class SideBySideVideoSource : public FrameSource, private CameraControls
 {
 public:
     struct Options {
@@ -24,6 +32,7 @@ public:
 
     std::string description() const override { return m_description; }
     bool isLive() const override { return m_path.empty(); }
+    CameraControls *cameraControls() override { return m_path.empty() ? this : nullptr; }
 
 protected:
     std::expected<void, std::string> openDevice() override;
@@ -32,6 +41,10 @@ protected:
 
 private:
     SideBySideVideoSource() = default;
+
+    std::vector<CameraFeatureState> cameraFeatures() override;
+    std::expected<void, std::string> setCameraFeature(CameraFeature feature, const CameraFeatureValue &value) override;
+    std::vector<CameraFeatureState> readFeatures(); // m_mutex held
 
     std::string m_description;
     std::string m_path; // empty for a camera

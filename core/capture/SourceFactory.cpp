@@ -128,6 +128,18 @@ std::expected<std::unique_ptr<FrameSource>, SourceError> openUnswapped(const std
     return opened(std::unique_ptr<FrameSource>(std::make_unique<Bumblebee2Camera>(o)));
 }
 
+// Opened, with the swap, and no camera settings applied yet.
+std::expected<std::unique_ptr<FrameSource>, SourceError> openSwapped(const std::string &spec, const SourceOptions &options)
+{
+    const bool swapHere = options.swapLeftRight && spec.substr(0, spec.find(':')) != "dc1394";
+    SourceOptions inner = options;
+    inner.swapLeftRight = inner.swapLeftRight && !swapHere;
+    auto source = openUnswapped(spec, inner);
+    if (!source || !swapHere)
+        return source;
+    return opened(std::make_unique<SwappedSource>(std::move(*source))); // returned open, like the others
+}
+
 } // namespace
 
 std::expected<void, SourceError> checkSourceSpec(const std::string &spec)
@@ -152,17 +164,46 @@ std::expected<void, SourceError> checkSourceSpec(const std::string &spec)
                                           "dir:PATH or replay:DIR");
 }
 
+SourceError noCameraControls(const std::string &what, const CameraSettings &camera)
+{
+    std::string option = "--exposure";
+    for (const CameraFeature feature : kCameraFeatures) {
+        if (camera[feature]) {
+            option = "--" + std::string(toString(feature));
+            break;
+        }
+    }
+    return {SourceError::Kind::BadSpec, option + ": " + what + " has no camera controls (only dc1394 and v4l2 cameras have)"};
+}
+
+std::expected<void, SourceError> checkCameraSettings(const std::string &spec, const CameraSettings &camera)
+{
+    if (camera.empty())
+        return {};
+    const std::string kind = splitSpec(spec).kind;
+    if (kind == "dc1394" || kind == "v4l2")
+        return {};
+    return std::unexpected(noCameraControls(spec, camera));
+}
+
 std::expected<std::unique_ptr<FrameSource>, SourceError> openSource(const std::string &spec, const SourceOptions &options)
 {
     if (auto checked = checkSourceSpec(spec); !checked)
         return std::unexpected(checked.error());
-    const bool swapHere = options.swapLeftRight && spec.substr(0, spec.find(':')) != "dc1394";
-    SourceOptions inner = options;
-    inner.swapLeftRight = inner.swapLeftRight && !swapHere;
-    auto source = openUnswapped(spec, inner);
-    if (!source || !swapHere)
+    if (auto checked = checkCameraSettings(spec, options.camera); !checked)
+        return std::unexpected(checked.error());
+    auto source = openSwapped(spec, options);
+    if (!source || options.camera.empty())
         return source;
-    return opened(std::make_unique<SwappedSource>(std::move(*source))); // returned open, like the others
+    CameraControls *controls = (*source)->cameraControls();
+    const std::expected<void, std::string> applied =
+        controls ? applyCameraSettings(*controls, options.camera)
+                 : std::unexpected(noCameraControls((*source)->description(), options.camera).message);
+    if (!applied) {
+        (*source)->close();
+        return badSpec(applied.error());
+    }
+    return source;
 }
 
 } // namespace stereoavoid

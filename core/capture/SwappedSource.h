@@ -16,6 +16,8 @@ public:
     std::string description() const override;
     bool isLive() const override { return m_inner->isLive(); }
     std::string calibrationFile() const override { return m_inner->calibrationFile(); }
+    CameraControls *cameraControls() override { return m_inner->cameraControls(); }
+    long long framesSkipped() const override { return m_inner->framesSkipped(); }
 
 protected:
     std::expected<void, std::string> openDevice() override;

@@ -3,6 +3,7 @@
 stereoavoid_add_module(settings
     SOURCES
         Settings.h
+        CameraSettings.h CameraSettings.cpp
         ParameterTable.h ParameterTable.cpp
         SettingsJson.h SettingsJson.cpp
         ProfileFile.h ProfileFile.cpp

@@ -63,6 +63,8 @@ std::expected<void, std::string> saveProfile(const QString &path, const Settings
     if (auto check = settingsFromJson(json); !check)
         return std::unexpected(prefixed(path, "not saved: " + check.error()));
     json.insert(QStringLiteral("name"), name);
+    if (!settings.camera.empty())
+        json.insert(QStringLiteral("camera"), cameraSettingsToJson(settings.camera));
 
     if (auto written = writeWholeFile(path, QJsonDocument(json).toJson(QJsonDocument::Indented)); !written)
         return std::unexpected(prefixed(path, "cannot be written: " + written.error().reason));
@@ -79,6 +81,12 @@ std::expected<Settings, std::string> loadProfile(const QString &path, const Sett
     auto settings = settingsFromJson(*json, current);
     if (!settings)
         return std::unexpected(prefixed(path, settings.error()));
+    if (json->contains(QStringLiteral("camera"))) {
+        auto camera = cameraSettingsFromJson(json->value(QStringLiteral("camera")), current.camera);
+        if (!camera)
+            return std::unexpected(prefixed(path, camera.error()));
+        settings->camera = *camera;
+    }
     return settings;
 }
 

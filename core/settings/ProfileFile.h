@@ -10,7 +10,8 @@
 
 namespace stereoavoid {
 
-// A named profile: settingsToJson(settings) plus {"name": NAME}, written as a whole file so that
+// A named profile: settingsToJson(settings) plus {"name": NAME} and, when any is set, the camera
+// settings as {"camera": {"exposure": "auto", "gain": "250", ...}} (cameraSettingsToJson), written as a whole file so that
 // a crash never leaves half a profile behind. Refuses settings that would not load back.
 std::expected<void, std::string> saveProfile(const QString &path, const Settings &settings, const QString &name);
 

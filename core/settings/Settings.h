@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/decision/DecisionParameters.h"
+#include "core/settings/CameraSettings.h"
 #include "core/disparity/DisparityEncoding.h"
 #include "core/stereo/MatcherParameters.h"
 
@@ -11,6 +12,10 @@ struct Settings {
     DecisionParameters decision;
     DisparityEncoding disparityEncoding;
     MatcherParameters matcher;
+    // Exposure, gain, shutter, white balance for a camera that has them: set when a source opens.
+    // Not in the parameter table (no range of their own: each camera has its own); profiles carry
+    // them in their "camera" object, recordings and the last run's settings do not.
+    CameraSettings camera;
 
     // The decision parameters with the search range's largest disparity filled in.
     DecisionParameters decisionParameters() const

@@ -87,4 +87,41 @@ std::expected<Settings, std::string> settingsFromJson(const QJsonObject &json, c
     return settings;
 }
 
+QJsonObject cameraSettingsToJson(const CameraSettings &camera)
+{
+    QJsonObject json;
+    for (const CameraFeature feature : kCameraFeatures) {
+        if (const auto &value = camera[feature])
+            json.insert(qs(toString(feature)), QString::fromStdString(formatCameraFeatureValue(feature, *value)));
+    }
+    return json;
+}
+
+std::expected<CameraSettings, std::string> cameraSettingsFromJson(const QJsonValue &json, const CameraSettings &base)
+{
+    if (!json.isObject())
+        return std::unexpected(std::string("field 'camera': expected an object such as {\"exposure\": \"auto\"}"));
+    CameraSettings camera = base;
+    const QJsonObject object = json.toObject();
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        const std::string key = it.key().toStdString();
+        const std::string field = "field 'camera." + key + "': ";
+        const auto feature = cameraFeatureNamed(key);
+        if (!feature)
+            return std::unexpected(field + "not a camera setting; allowed: exposure, gain, shutter, white-balance");
+        std::string text;
+        if (it.value().isString())
+            text = it.value().toString().toStdString();
+        else if (it.value().isDouble() && *feature != CameraFeature::WhiteBalance)
+            text = formatCameraFeatureValue(*feature, {false, it.value().toDouble(), 0.0});
+        else
+            return std::unexpected(field + "is not a text; allowed: " + std::string(allowedCameraFeatureValues(*feature)));
+        auto value = parseCameraFeatureValue(*feature, text);
+        if (!value)
+            return std::unexpected(field + value.error());
+        camera[*feature] = *value;
+    }
+    return camera;
+}
+
 } // namespace stereoavoid

@@ -19,4 +19,13 @@ QJsonObject settingsToJson(const Settings &settings);
 // nothing is applied.
 std::expected<Settings, std::string> settingsFromJson(const QJsonObject &json, const Settings &base = {});
 
+// A profile's "camera" object: {"exposure": "auto", "gain": "250", "white-balance": "512,640"},
+// only the features that are set, each as the command line's text (a number is also taken for
+// exposure, gain and shutter). Empty settings give an empty object.
+QJsonObject cameraSettingsToJson(const CameraSettings &camera);
+// Features absent from the object keep the values of `base`. An unknown feature or a bad value
+// is an error that names the field ("field 'camera.gain': 'x' is not a number; allowed: ..."),
+// and nothing is applied.
+std::expected<CameraSettings, std::string> cameraSettingsFromJson(const QJsonValue &json, const CameraSettings &base = {});
+
 } // namespace stereoavoid

@@ -796,6 +796,104 @@ private slots:
         QVERIFY2(err.contains(problem), qPrintable(err));
         QCOMPARE(err.count(QLatin1Char('\n')), 1);
     }
+
+    // This machine has no camera at all: the listing says so, with exit 0 and no display.
+    void listCamerasWithNoCamera()
+    {
+        const Run r = run({"--list-cameras"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out, QByteArray("no camera found\n"));
+    }
+
+    void cameraOptions_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message"); // after "stereo-avoid: "
+
+        QTest::newRow("exposure not a number") << QStringList{"--source", "v4l2:0", "--exposure", "bright"}
+                                               << "--exposure: 'bright' is not a number; allowed: auto or a number";
+        QTest::newRow("gain empty") << QStringList{"--source", "v4l2:0", "--gain", ""} << "--gain: '' is not a number";
+        QTest::newRow("shutter not finite") << QStringList{"--source", "v4l2:0", "--shutter", "inf"}
+                                            << "--shutter: 'inf' is not a number";
+        QTest::newRow("white balance one value") << QStringList{"--source", "v4l2:0", "--white-balance", "512"}
+                                                 << "--white-balance: '512' is not two values; allowed: auto or U,V";
+        QTest::newRow("white balance not numbers") << QStringList{"--source", "v4l2:0", "--white-balance", "a,b"}
+                                                   << "--white-balance: 'a,b' is not two numbers";
+        QTest::newRow("given twice") << QStringList{"--source", "v4l2:0", "--gain", "1", "--gain", "2"}
+                                     << "--gain is given 2 times; give it once";
+        QTest::newRow("the sample has no controls") << QStringList{"--exposure", "auto"}
+                                                    << "--exposure: sample has no camera controls";
+        QTest::newRow("a video has no controls") << QStringList{"--source", "video:x.avi", "--gain", "3"}
+                                                 << "--gain: video:x.avi has no camera controls";
+        QTest::newRow("a folder has no controls") << QStringList{"--source", "dir:" + kBumblebee, "--shutter", "auto"}
+                                                  << "--shutter: dir:" + kBumblebee + " has no camera controls";
+        QTest::newRow("a pair has no controls")
+            << QStringList{"--left", kBumblebee + "a.png", "--right", kBumblebee + "b.png", "--white-balance", "auto"}
+            << "--white-balance: --left/--right (a pair of files) has no camera controls";
+        QTest::newRow("a given map has no controls") << QStringList{"--disparity", kTeddy, "--gain", "auto"}
+                                                     << "--gain: --disparity (a given map) has no camera controls";
+    }
+
+    // A camera setting that cannot work is refused before anything runs, in every mode.
+    void cameraOptions()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        for (const QString &mode : {QStringLiteral("--headless"), QStringLiteral("--screenshot")}) {
+            QStringList a = arguments;
+            a.prepend(mode);
+            if (mode == QLatin1String("--screenshot"))
+                a.insert(1, m_dir.filePath(QStringLiteral("camera-shots")));
+            const Run r = run(a);
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY(r.out.isEmpty());
+            const QString err = QString::fromUtf8(r.err);
+            QVERIFY2(err.startsWith(QStringLiteral("stereo-avoid: ") + message), qPrintable(err));
+            QCOMPARE(err.count(QLatin1Char('\n')), 1);
+        }
+    }
+
+    // A profile's camera settings are named by the profile's key when the source cannot take them.
+    void profileCameraSettingsNeedACamera()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("camera-profile.json"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QJsonDocument(QJsonObject{{"format", "stereoavoid-settings"},
+                                             {"version", 1},
+                                             {"parameters", QJsonObject{}},
+                                             {"camera", QJsonObject{{"gain", "12"}}}})
+                       .toJson());
+        file.close();
+        const Run r = run({"--headless", "--profile", path});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).startsWith(QStringLiteral("stereo-avoid: profile %1, key \"camera.gain\": "
+                                                                     "sample has no camera controls")
+                                                          .arg(path)),
+                 r.err.constData());
+
+        const Run bad = run({"--headless", "--profile", path, "--source", "v4l2:0", "--gain", "x"});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.startsWith("stereo-avoid: --gain: 'x' is not a number"), bad.err.constData());
+    }
+
+    // Well-formed camera settings for a camera that is not there: the camera is missing (exit 3),
+    // not the option.
+    void cameraSettingsForAMissingCamera()
+    {
+        const Run r = run({"--headless", "--source", "v4l2:97", "--exposure", "auto", "--white-balance", "512,640"});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains("v4l2:97: no V4L2 camera at /dev/video97"), r.err.constData());
+    }
+
+    void helpListsTheCameraOptions()
+    {
+        const Run r = run({"--help"});
+        QCOMPARE(r.exitCode, 0);
+        for (const char *option : {"--list-cameras", "--exposure <auto|V>", "--gain <auto|V>", "--shutter <auto|V>",
+                                   "--white-balance <auto|U,V>"})
+            QVERIFY2(r.out.contains(option), option);
+    }
 };
 
 QTEST_MAIN(TestCli)

@@ -1,6 +1,7 @@
 // Named profiles as files: the round trip, a folder of them, and bad files that name the file
 // and the field while leaving the caller's settings alone.
 #include "core/settings/ProfileFile.h"
+#include "core/settings/SettingsJson.h"
 
 #include <QDir>
 #include <QFile>
@@ -265,6 +266,88 @@ private slots:
         QVERIFY2(folder.endsWith("/profiles"), qPrintable(folder));
         QVERIFY(folder.startsWith(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation)));
         QCOMPARE(ProfileLibrary().folder(), folder);
+    }
+
+    // A profile carries the camera settings as texts in its "camera" object, and only those set.
+    void cameraSettingsRoundTrip()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("camera.json");
+        Settings s = tunedSettings();
+        s.camera.exposure = CameraFeatureValue{};                // auto
+        s.camera.gain = CameraFeatureValue{false, 250.0, 0.0};
+        s.camera.whiteBalance = CameraFeatureValue{false, 512.0, 640.5};
+        QVERIFY(saveProfile(path, s, "camera"));
+
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+        QCOMPARE(json.value("camera").toObject(),
+                 (QJsonObject{{"exposure", "auto"}, {"gain", "250"}, {"white-balance", "512,640.5"}}));
+
+        Settings base;
+        base.camera.shutter = CameraFeatureValue{false, 7.0, 0.0}; // not in the file: kept
+        const auto loaded = loadProfile(path, base);
+        QVERIFY2(loaded, loaded ? "" : loaded.error().c_str());
+        CameraSettings expected = s.camera;
+        expected.shutter = base.camera.shutter;
+        QVERIFY(loaded->camera == expected);
+        QCOMPARE(loaded->decision.threshold, 87.25);
+    }
+
+    void noCameraSettingsNoCameraObject()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("plain.json");
+        QVERIFY(saveProfile(path, tunedSettings(), "plain"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(!QJsonDocument::fromJson(file.readAll()).object().contains("camera"));
+        const auto loaded = loadProfile(path, Settings{});
+        QVERIFY(loaded);
+        QVERIFY(loaded->camera.empty());
+    }
+
+    void badCameraSettings_data()
+    {
+        QTest::addColumn<QJsonValue>("camera");
+        QTest::addColumn<QString>("message");
+
+        QTest::newRow("not an object") << QJsonValue("auto") << "field 'camera': expected an object";
+        QTest::newRow("unknown feature") << QJsonValue(QJsonObject{{"focus", "auto"}})
+                                         << "field 'camera.focus': not a camera setting; allowed: exposure, gain";
+        QTest::newRow("not a number") << QJsonValue(QJsonObject{{"gain", "loud"}})
+                                      << "field 'camera.gain': 'loud' is not a number; allowed: auto or a number";
+        QTest::newRow("white balance one value") << QJsonValue(QJsonObject{{"white-balance", "512"}})
+                                                 << "field 'camera.white-balance': '512' is not two values";
+        QTest::newRow("white balance as a number") << QJsonValue(QJsonObject{{"white-balance", 512}})
+                                                   << "field 'camera.white-balance': is not a text; allowed: auto or U,V";
+        QTest::newRow("a boolean") << QJsonValue(QJsonObject{{"exposure", true}})
+                                   << "field 'camera.exposure': is not a text";
+    }
+
+    void badCameraSettings()
+    {
+        QFETCH(QJsonValue, camera);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("camera.json");
+        QJsonObject json = QJsonDocument::fromJson(profileWith({{"threshold", 100}})).object();
+        json.insert("camera", camera);
+        writeFile(path, QJsonDocument(json).toJson());
+        const auto loaded = loadProfile(path, Settings{});
+        QVERIFY(!loaded);
+        const QString error = QString::fromStdString(loaded.error());
+        QVERIFY2(error.startsWith(path + ": " + message), qPrintable(error));
+    }
+
+    // A number is taken for the one-value features, as the text it would be written as.
+    void cameraNumbersAreTaken()
+    {
+        const auto camera = cameraSettingsFromJson(QJsonObject{{"shutter", 0.25}});
+        QVERIFY(camera);
+        QVERIFY(camera->shutter == (CameraFeatureValue{false, 0.25, 0.0}));
+        QVERIFY(!camera->exposure);
     }
 };
 
