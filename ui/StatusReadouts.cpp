@@ -68,8 +68,15 @@ void StatusReadouts::showMetrics(const PipelineResult &result)
     }
     if (!waiting.isEmpty())
         parts << waiting;
-    parts << tr("latency %1 ms").arg(result.measurements.latencyMs, 0, 'f', 0) << tr("frame %1").arg(report.frame)
-          << tr("dropped %1").arg(result.measurements.droppedFrames + result.measurements.droppedResults);
+    const PipelineMeasurements &m = result.measurements;
+    parts << tr("latency %1 ms").arg(m.latencyMs, 0, 'f', 0) << tr("frame %1").arg(report.frame)
+          << tr("dropped %1").arg(m.droppedFrames + m.droppedResults);
+    // Only a camera that drains its ring skips: files would show a zero that means nothing.
+    if (m.skippedFrames > 0)
+        parts << tr("camera skipped %1").arg(m.skippedFrames);
+    if (m.recording)
+        parts << (m.notRecorded == 1 ? tr("recording: 1 frame not recorded")
+                                     : tr("recording: %1 frames not recorded").arg(m.notRecorded));
     m_metrics->setText(parts.join(QStringLiteral(" \u00b7 ")));
     // A screenshot run grabs the window right after a result: the bar is laid out now, or the
     // label would keep the last text's width and clip this one.

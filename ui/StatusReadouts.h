@@ -18,7 +18,8 @@ namespace stereoavoid {
 
 // The operator window's two permanent status bar readouts: the disparity (and depth) under the
 // cursor, and the frame rate over the last two seconds with the time of each stage of work, the
-// wait for the source apart, the latency and the drops.
+// wait for the source apart, the latency, the drops, the frames the camera skipped, and while
+// recording the frames left out of it.
 class StatusReadouts
 {
     Q_DECLARE_TR_FUNCTIONS(StatusReadouts)

@@ -39,10 +39,12 @@ std::expected<std::unique_ptr<ReplaySource>, std::string> ReplaySource::fromFold
             if (!line.endsWith('\n'))
                 break; // the last line of a recording that was killed while writing it
             const QJsonObject o = QJsonDocument::fromJson(line).object();
+            if (!o.contains("left") || !o.contains("right"))
+                continue; // a gap line ({"missing":[...]}): what the recorder left out, no frame
             Pair frame{dir.filePath(o.value("left").toString()).toStdString(),
                        dir.filePath(o.value("right").toString()).toStdString(), o.value("origin").toString().toStdString(),
                        static_cast<std::int64_t>(o.value("timestamp_us").toInteger())};
-            if (o.isEmpty() || !QFile::exists(QString::fromStdString(frame.left)) || !QFile::exists(QString::fromStdString(frame.right)))
+            if (!QFile::exists(QString::fromStdString(frame.left)) || !QFile::exists(QString::fromStdString(frame.right)))
                 continue;
             if (frame.origin.empty())
                 frame.origin = frame.left;

@@ -9,7 +9,8 @@ namespace stereoavoid {
 
 // Plays back a session written by SessionRecorder (replay:DIR): at the recorded pace, at a
 // chosen rate, or as fast as frames are asked for (and so frame by frame when paused and
-// stepped). Frames whose line or images did not make it to disk are skipped.
+// stepped). Frames whose line or images did not make it to disk are skipped, and so are gap
+// lines (frames the recorder left out).
 class ReplaySource : public PairListSource
 {
 public:

@@ -35,11 +35,15 @@ Pipeline::Pipeline(QObject *parent)
 {
     qRegisterMetaType<PipelineResult>();
     qRegisterMetaType<SourceStatus>();
+    m_recorder.setStopListener([this](const std::string &message) {
+        notify(Message::Kind::RecordingStopped, QString::fromStdString(message), m_generation);
+    });
 }
 
 Pipeline::~Pipeline()
 {
     stop();
+    m_recorder.stop(); // its thread posts through members that go before it
     // The source outlives the members its listener posts through.
     const std::lock_guard lock(m_mutex);
     if (m_source)
@@ -90,6 +94,7 @@ void Pipeline::setSource(std::unique_ptr<FrameSource> source)
         beginGeneration();
         sourceGeneration = ++m_sourceGeneration;
         m_sourceChanged = true;
+        m_skippedFrames = shared ? shared->framesSkipped() : 0;
     }
     old.reset(); // outside the lock: a source may close itself (and report it) when destroyed
     if (shared) {
@@ -209,6 +214,8 @@ void Pipeline::captureLoop(std::stop_token stop)
         }
     }
     long long captured = 0;
+    long long skipped = source->framesSkipped();
+    m_skippedFrames = skipped;
     // Since the capture thread asked for the frame: kept across grabs that time out.
     std::optional<std::chrono::steady_clock::time_point> waitingSince;
     while (!stop.stop_requested()) {
@@ -248,18 +255,19 @@ void Pipeline::captureLoop(std::stop_token stop)
             if (m_stepsRequested > 0)
                 --m_stepsRequested;
         }
-        {
-            const std::lock_guard lock(m_recorderMutex);
-            if (m_recorder.isRecording()) {
-                if (auto recorded = m_recorder.record(*pair); !recorded)
-                    notify(Message::Kind::RecordingStopped, QString::fromStdString(recorded.error()), generation);
+        const long long skippedNow = source->framesSkipped();
+        const long long skippedBefore = skippedNow - std::exchange(skipped, skippedNow);
+        m_skippedFrames = skippedNow;
+        if (m_delivery == Delivery::EveryFrame) {
+            while (!stop.stop_requested() && !m_recorder.waitForRoom(kIdleWait)) {
             }
         }
+        m_recorder.record(*pair, skippedBefore); // queued or counted as left out; never waits
         if (m_delivery == Delivery::EveryFrame) {
             while (!stop.stop_requested() && !m_frames.waitUntilEmpty(kIdleWait)) {
             }
         }
-        if (!m_frames.put(Job{std::move(*pair), waitMs, generation}))
+        if (!m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow}))
             ++m_inFlight;
     }
 }
@@ -298,7 +306,7 @@ void Pipeline::processLoop(std::stop_token stop)
             result.frame = analyzer.decideAgain(*redecide, decision);
             result.decisionOnly = true;
             result.measurements.processed = m_processed.load();
-            result.measurements.droppedFrames = m_frames.dropped();
+            countInto(result.measurements);
             publish(std::move(result), generation);
         }
 
@@ -320,7 +328,8 @@ void Pipeline::processLoop(std::stop_token stop)
         result.measurements.waitMs = job->waitMs;
         result.measurements.latencyMs = millisecondsSinceEpochUs(job->pair.timestampUs);
         result.measurements.processed = ++m_processed;
-        result.measurements.droppedFrames = m_frames.dropped();
+        countInto(result.measurements);
+        result.measurements.skippedFrames = job->skipped; // as of this frame, not of the newest
         frame->report.timingsMs.insert(frame->report.timingsMs.begin(), {"wait", job->waitMs});
         result.frame = std::move(*frame);
         {
@@ -344,20 +353,28 @@ std::expected<void, std::string> Pipeline::startRecording(const QString &folder)
         settings = m_settings;
         calibration = m_calibration;
     }
-    const std::lock_guard lock(m_recorderMutex);
     return m_recorder.start(folder, source ? source->description() : std::string("unknown"), settings, calibration);
 }
 
-void Pipeline::stopRecording()
+long long Pipeline::stopRecording()
 {
-    const std::lock_guard lock(m_recorderMutex);
-    m_recorder.stop();
+    const long long abandoned = m_recorder.stop();
+    if (abandoned > 0)
+        qCWarning(lcPipeline) << "recording stopped:" << abandoned << "queued frames abandoned, listed as missing";
+    return abandoned;
 }
 
 bool Pipeline::isRecording() const
 {
-    const std::lock_guard lock(m_recorderMutex);
     return m_recorder.isRecording();
+}
+
+void Pipeline::countInto(PipelineMeasurements &measurements) const
+{
+    measurements.droppedFrames = m_frames.dropped();
+    measurements.skippedFrames = m_skippedFrames.load();
+    measurements.recording = m_recorder.isRecording();
+    measurements.notRecorded = m_recorder.framesDropped();
 }
 
 bool Pipeline::isIdle() const

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace stereoavoid {
@@ -29,6 +30,9 @@ struct PipelineMeasurements {
     long long processed = 0;      // frames that became results
     long long droppedFrames = 0;  // captured, replaced by a newer one before processing
     long long droppedResults = 0; // results replaced before the consumer took them
+    long long skippedFrames = 0;  // the source's own: delivered by the camera, never grabbed
+    bool recording = false;
+    long long notRecorded = 0; // of the recording in progress (or the last): left out, its queue full
 };
 
 struct PipelineResult {
@@ -68,10 +72,15 @@ public:
     // Capture ends (sourceEnded) after this many frames; < 0: no limit.
     void setFrameLimit(long long frames) { m_frameLimit = frames; }
 
-    // Raw pairs, as captured, into a session folder (see SessionRecorder); a failed write stops
-    // the recording with recordingStopped(), and nothing else.
+    // Raw pairs, as captured, into a session folder (see SessionRecorder), written on the
+    // recorder's thread: capture never waits for it (EveryFrame: it waits for room in its queue,
+    // so that every frame is recorded). A failed write stops the recording with
+    // recordingStopped(), and nothing else.
     std::expected<void, std::string> startRecording(const QString &folder);
-    void stopRecording();
+    // For tests (a slow writer) and tuning; from the next startRecording() on.
+    void setRecorderOptions(SessionRecorder::Options options) { m_recorder.setOptions(std::move(options)); }
+    // Writes what is queued, within a bound; returns the number of queued frames abandoned.
+    long long stopRecording();
     bool isRecording() const;
 
     // No frame waiting, none being processed, no result undelivered.
@@ -102,6 +111,7 @@ private:
         CapturedPair pair;
         double waitMs = 0.0;
         std::uint64_t generation = 0;
+        long long skipped = 0; // by the source until this frame
     };
     struct StampedResult {
         PipelineResult result;
@@ -127,6 +137,7 @@ private:
     void announceStatus(const SourceStatus &status, std::uint64_t sourceGeneration);
     void deliver();
     void deliverMessages();
+    void countInto(PipelineMeasurements &measurements) const;
 
     mutable std::mutex m_mutex; // guards the fields below it that are shared across threads
     Settings m_settings;
@@ -157,8 +168,8 @@ private:
 
     std::atomic<long long> m_processed{0};
     std::atomic<int> m_inFlight{0}; // frames put and not yet turned into a result or an error
-    mutable std::mutex m_recorderMutex;
-    SessionRecorder m_recorder;
+    std::atomic<long long> m_skippedFrames{0}; // by the current source, for re-decisions
+    SessionRecorder m_recorder; // thread-safe on its own: no lock here may wait for the disk
     std::jthread m_captureThread;
     std::jthread m_processThread;
 };

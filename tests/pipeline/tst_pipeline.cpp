@@ -1,16 +1,23 @@
 // The threaded pipeline: order, dropping stale frames, live parameters, control, bounded stop,
-// nothing delivered of a stopped run or a replaced source, stepped frames kept, stage timings.
+// nothing delivered of a stopped run or a replaced source, stepped frames kept, stage timings,
+// recording beside capture, the camera's skipped frames.
 #include "core/pipeline/Pipeline.h"
+
+#include "core/capture/ReplaySource.h"
 
 #include <QDeadlineTimer>
 #include <QElapsedTimer>
+#include <QDir>
+#include <QFile>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <opencv2/imgproc.hpp>
 
 #include <condition_variable>
 #include <functional>
+#include <future>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -45,6 +52,9 @@ public:
     }
 
     std::string description() const override { return m_name; }
+    // As a camera that drains its ring: each frame served comes after `skips` it passed over.
+    void setSkipsPerFrame(int skips) { m_skipsPerFrame = skips; }
+    long long framesSkipped() const override { return m_skipped; }
     void setPace(std::chrono::milliseconds pace) { m_pace = pace; }
     // A held grab serves a frame.
     void release()
@@ -97,6 +107,7 @@ protected:
         pair.left = m_left.clone();
         pair.right = m_right.clone();
         pair.origin = m_name + "#" + std::to_string(m_served++);
+        m_skipped += m_skipsPerFrame;
         return pair;
     }
 
@@ -118,6 +129,8 @@ private:
     std::chrono::milliseconds m_pace{0};
     cv::Mat1b m_left, m_right;
     std::atomic<int> m_grabs{0};
+    int m_skipsPerFrame = 0;
+    std::atomic<long long> m_skipped{0};
     std::mutex m_mutex;
     std::condition_variable m_wake;
     bool m_closed = false;
@@ -161,6 +174,28 @@ Settings smallSearch()
 }
 
 PipelineResult resultAt(const QSignalSpy &spy, qsizetype i) { return spy.at(i).at(0).value<PipelineResult>(); }
+
+// A recorder's image writer held until the gate's promise is kept, or broken (a test that fails
+// early): a disk as slow as the test wants, that never hangs it.
+SessionRecorder::ImageWriter heldUntil(std::shared_future<void> gate)
+{
+    return [gate](const QString &path, const cv::Mat &image) {
+        gate.wait();
+        return SessionRecorder::pngWriter()(path, image);
+    };
+}
+
+QByteArray recordedLines(const QString &folder)
+{
+    QFile file(QDir(folder).filePath(QStringLiteral("frames.jsonl")));
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+std::size_t replayedFrames(const QString &folder)
+{
+    auto replay = ReplaySource::fromFolder(folder.toStdString(), ReplaySource::Options{0.0, false});
+    return replay ? (*replay)->size() : 0;
+}
 
 } // namespace
 
@@ -507,6 +542,77 @@ private slots:
             for (const char *stage : {"rectify", "match", "decide"})
                 QVERIFY2(timing(report, stage) >= 0.0, stage);
         }
+        pipeline.stop();
+    }
+
+    void aSlowRecordingNeverHoldsUpCapture()
+    {
+        QTemporaryDir dir;
+        Pipeline pipeline;
+        std::promise<void> gate; // shut until every frame is captured; after the pipeline, to go first
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setRecorderOptions(SessionRecorder::Options{2, std::chrono::milliseconds(20000), heldUntil(gate.get_future().share())});
+        pipeline.setSource(std::make_unique<ScriptedSource>("A", frames(20), Step::End));
+        QVERIFY(pipeline.startRecording(dir.path()));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
+        pipeline.start();
+        QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(!results.isEmpty() && resultAt(results, results.count() - 1).frame.report.frame == 19, 10000);
+        const PipelineMeasurements last = resultAt(results, results.count() - 1).measurements;
+        QVERIFY(last.recording);
+        // One frame held by the writer (or not yet taken), two queued: the rest left out.
+        QVERIFY2(last.notRecorded == 17 || last.notRecorded == 18, qPrintable(QString::number(last.notRecorded)));
+        gate.set_value();
+        QCOMPARE(pipeline.stopRecording(), 0LL);
+        QVERIFY(!pipeline.isRecording());
+        QCOMPARE(replayedFrames(dir.path()), std::size_t(20 - last.notRecorded));
+        QVERIFY(recordedLines(dir.path()).trimmed().split('\n').last().startsWith(R"({"missing":[)"));
+        pipeline.stop();
+    }
+
+    void everyFrameDeliveryRecordsEveryFrame()
+    {
+        QTemporaryDir dir;
+        Pipeline pipeline;
+        std::promise<void> gate;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+        pipeline.setRecorderOptions(SessionRecorder::Options{1, std::chrono::milliseconds(20000), heldUntil(gate.get_future().share())});
+        pipeline.setSource(std::make_unique<ScriptedSource>("A", frames(10), Step::End));
+        QVERIFY(pipeline.startRecording(dir.path()));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        QSignalSpy ended(&pipeline, &Pipeline::sourceEnded);
+        pipeline.start();
+        // Capture goes on while the disk is shut, until the recorder's queue is full.
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 2, 10000);
+        gate.set_value();
+        QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1 && results.count() == 10, 10000);
+        QCOMPARE(resultAt(results, 9).measurements.notRecorded, 0LL);
+        QCOMPARE(pipeline.stopRecording(), 0LL);
+        QCOMPARE(replayedFrames(dir.path()), std::size_t(10));
+        pipeline.stop();
+    }
+
+    void theCamerasSkippedFramesAreCountedAndRecorded()
+    {
+        QTemporaryDir dir;
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+        auto source = std::make_unique<ScriptedSource>("camera", frames(4), Step::End);
+        source->setSkipsPerFrame(3);
+        pipeline.setSource(std::move(source));
+        QVERIFY(pipeline.startRecording(dir.path()));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 4, 10000);
+        for (qsizetype i = 0; i < results.count(); ++i)
+            QCOMPARE(resultAt(results, i).measurements.skippedFrames, 3LL * (i + 1));
+        QCOMPARE(pipeline.stopRecording(), 0LL);
+        // Before each frame's line, the frames the camera skipped.
+        QCOMPARE(recordedLines(dir.path()).count(R"({"camera_skipped":3})"), 4);
+        QCOMPARE(replayedFrames(dir.path()), std::size_t(4));
         pipeline.stop();
     }
 
