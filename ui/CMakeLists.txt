@@ -7,6 +7,7 @@ add_library(stereoavoid_ui STATIC
     SuggestionWidget.h SuggestionWidget.cpp
     WindowStatsPanel.h WindowStatsPanel.cpp
     SourcePanel.h SourcePanel.cpp
+    CameraPanel.h CameraPanel.cpp
     FileDialogs.h FileDialogs.cpp
     UiSettings.h
     DisparityColorizer.h DisparityColorizer.cpp

@@ -18,6 +18,7 @@
 #include "ui/SuggestionTimeline.h"
 #include "ui/SuggestionWidget.h"
 #include "ui/TeleopPanel.h"
+#include "ui/CameraPanel.h"
 #include "ui/TeleopView.h"
 #include "ui/ViewPair.h"
 #include "ui/WindowOverlayView.h"
@@ -28,6 +29,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QHBoxLayout>
@@ -183,6 +185,7 @@ void MainWindow::buildDocks()
     m_sourcePanel->setObjectName(QStringLiteral("sourcePanel"));
     auto *sourceDock = dock(tr("Source"), QStringLiteral("sourceDock"), m_sourcePanel, this);
     connect(m_sourcePanel, &SourcePanel::openRequested, this, [this](const SourceChoice &c) { openSource(c); });
+    connect(m_sourcePanel, &SourcePanel::cancelOpenRequested, this, &MainWindow::cancelOpening);
     connect(m_sourcePanel, &SourcePanel::playToggled, this, [this](bool playing) {
         if (playing)
             m_pipeline.resume();
@@ -213,6 +216,16 @@ void MainWindow::buildDocks()
     auto *teleopDock = dock(tr("Teleoperation"), QStringLiteral("teleopDock"), m_teleopPanel, this);
     connect(m_teleopPanel, &TeleopPanel::teleopViewRequested, this, &MainWindow::openTeleopView);
 
+    m_cameraPanel = new CameraPanel(this);
+    auto *cameraDock = dock(tr("Camera"), QStringLiteral("cameraDock"), m_cameraPanel, this);
+    connect(m_cameraPanel, &CameraPanel::errorOccurred, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 10000); });
+    // What the camera took goes into the settings, so that a saved profile carries it.
+    connect(m_cameraPanel, &CameraPanel::cameraFeatureChanged, this, [this](CameraFeature feature, const CameraFeatureValue &value) {
+        m_settings.camera[feature] = value;
+        m_parameters->setSettings(m_settings);
+    });
+
     m_histogram = new DisparityHistogram(this);
     m_histogram->setObjectName(QStringLiteral("histogram"));
     auto *histogramDock = dock(tr("Histograms"), QStringLiteral("histogramDock"), m_histogram, this);
@@ -223,6 +236,7 @@ void MainWindow::buildDocks()
     tabifyDockWidget(sourceDock, tuningDock);
     tabifyDockWidget(tuningDock, histogramDock);
     tabifyDockWidget(histogramDock, teleopDock);
+    tabifyDockWidget(teleopDock, cameraDock);
     sourceDock->raise();
     // As narrow as they go without clipping (each stops at its minimum): the images get the rest.
     resizeDocks({sourceDock, suggestionDock}, {300, 300}, Qt::Horizontal);
@@ -252,6 +266,7 @@ void MainWindow::restoreUiState()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    cancelOpening();
     SavedWindowState saved;
     saved.geometry = saveGeometry();
     saved.dockState = saveState();
@@ -284,6 +299,8 @@ void MainWindow::applySettings(const Settings &settings)
         m_parameters->setSettings(m_settings); // the panel goes back to what is in force
         return;
     }
+    if (!(settings.camera == m_settings.camera))
+        m_cameraPanel->apply(settings.camera); // a profile's camera settings
     m_settings = settings;
     if (!(m_parameters->settings().decision == settings.decision && m_parameters->settings().matcher == settings.matcher))
         m_parameters->setSettings(settings);
@@ -352,26 +369,20 @@ bool MainWindow::openSource(const SourceChoice &choice)
     options.loop = choice.loop;
     options.framesPerSecond = choice.framesPerSecond;
     options.swapLeftRight = choice.swapLeftRight;
-    std::unique_ptr<FrameSource> source;
-    QString description;
-    if (choice.spec.isEmpty()) {
-        if (choice.left.isEmpty() || choice.right.isEmpty()) {
-            m_sourcePanel->setMessage(tr("a stereo pair needs a left and a right image"), true);
-            return false;
-        }
-        source = pairSource(choice.left.toStdString(), choice.right.toStdString(), options);
-        if (auto opened = source->open(); !opened) {
-            m_sourcePanel->setMessage(qs(opened.error()), true);
-            return false;
-        }
-    } else {
-        auto opened = stereoavoid::openSource(choice.spec.toStdString(), options);
-        if (!opened) {
-            m_sourcePanel->setMessage(qs(opened.error().message), true); // the current source stays
-            return false;
-        }
-        source = std::move(*opened);
+    // The camera settings of the command line or a profile, for a camera; files take none.
+    if (checkCameraSettings(choice.spec.toStdString(), m_settings.camera))
+        options.camera = m_settings.camera;
+    if (choice.spec.isEmpty() && (choice.left.isEmpty() || choice.right.isEmpty())) {
+        m_sourcePanel->setMessage(tr("a stereo pair needs a left and a right image"), true);
+        return false;
     }
+    auto opened = openInBackground(choice, options);
+    if (!opened) {
+        m_sourcePanel->setMessage(opened.error(), true); // the current source stays
+        return false;
+    }
+    std::unique_ptr<FrameSource> source = std::move(*opened);
+    QString description;
     description = qs(source->description());
     if (!m_userCalibration) {
         std::optional<StereoCalibration> calibration;
@@ -383,7 +394,11 @@ bool MainWindow::openSource(const SourceChoice &choice)
         }
         useCalibration(std::move(calibration), QString());
     }
+    // The pipeline keeps the source until the next setSource(): the panel lets go of the old one first.
+    CameraControls *controls = source->cameraControls();
+    m_cameraPanel->setControls(nullptr, QString());
     m_pipeline.setSource(std::move(source));
+    m_cameraPanel->setControls(controls, description);
     if (!m_pipeline.isRunning())
         m_pipeline.start();
     m_sourcePanel->setCurrentSource(description);
@@ -394,6 +409,51 @@ bool MainWindow::openSource(const SourceChoice &choice)
     if (m_teleopView)
         m_teleopView->clear(tr("waiting for the first frame"));
     return true;
+}
+
+std::expected<std::unique_ptr<FrameSource>, QString> MainWindow::openInBackground(const SourceChoice &choice,
+                                                                             const SourceOptions &options)
+{
+    if (m_waitingOpen) { // the operator asked for another source meanwhile: that one is dropped
+        m_opening.cancel();
+        m_waitingOpen->quit();
+    }
+    SourceOpening::Open open = m_sourceFactory ? std::bind(m_sourceFactory, choice, options) : SourceOpening::Open([choice, options] {
+        if (!choice.spec.isEmpty())
+            return stereoavoid::openSource(choice.spec.toStdString(), options);
+        auto pair = pairSource(choice.left.toStdString(), choice.right.toStdString(), options);
+        if (auto done = pair->open(); !done)
+            return SourceOpening::Opened(std::unexpected(SourceError{SourceError::Kind::Unavailable, done.error()}));
+        return SourceOpening::Opened(std::move(pair));
+    });
+    std::optional<SourceOpening::Opened> outcome;
+    QEventLoop wait; // the window goes on meanwhile: a camera takes seconds to open
+    m_opening.start(std::move(open), [&](SourceOpening::Opened o) {
+        outcome = std::move(o);
+        wait.quit();
+    });
+    const QString message = m_sourcePanel->lastMessage();
+    m_sourcePanel->setOpening(true);
+    m_sourcePanel->setMessage(tr("opening %1 ...").arg(choice.spec.isEmpty() ? choice.left : choice.spec), false);
+    m_waitingOpen = &wait;
+    wait.exec();
+    if (m_waitingOpen == &wait) {
+        m_waitingOpen = nullptr;
+        m_sourcePanel->setOpening(false);
+        m_sourcePanel->setMessage(message, false);
+    }
+    if (!outcome)
+        return std::unexpected(tr("opening cancelled; the source before stays"));
+    if (!*outcome)
+        return std::unexpected(qs(outcome->error().message));
+    return std::move(**outcome);
+}
+
+void MainWindow::cancelOpening()
+{
+    m_opening.cancel();
+    if (m_waitingOpen)
+        m_waitingOpen->quit();
 }
 
 void MainWindow::togglePause()

@@ -2,15 +2,18 @@
 
 #include "core/settings/Settings.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/pipeline/SourceOpening.h"
 #include "core/teleop/SuggestionLink.h"
 #include "ui/SourcePanel.h"
 
 #include <QMainWindow>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
+class QEventLoop;
 class QLabel;
 
 namespace stereoavoid {
@@ -25,6 +28,7 @@ class StopButton;
 class SuggestionTimeline;
 class SuggestionWidget;
 class TeleopPanel;
+class CameraPanel;
 class TeleopView;
 class ViewPair;
 class WindowOverlayView;
@@ -46,8 +50,14 @@ public:
     ~MainWindow() override;
 
     // Opens a source and hands it to the pipeline; errors are shown in the source panel and the
-    // current source stays.
+    // current source stays. The opening runs in the background while the window goes on
+    // (processing events until it ends); the panel's Cancel opening ends it.
     bool openSource(const SourceChoice &choice);
+    void cancelOpening();
+    bool isOpening() const { return m_waitingOpen != nullptr; }
+    // Tests stand in a camera that takes its time; by default the source factory.
+    using SourceFactory = std::function<SourceOpening::Opened(const SourceChoice &, const SourceOptions &)>;
+    void setSourceFactory(SourceFactory factory) { m_sourceFactory = std::move(factory); }
     // A calibration chosen by the operator (overrides the one that came with the source).
     bool loadCalibration(const QString &path);
     // The calibration wizard beside the window, fed with the source's raw pairs.
@@ -106,7 +116,13 @@ private:
     void render();
     void updateTeleopView(const PipelineResult &result, const QImage &reference);
 
+    std::expected<std::unique_ptr<FrameSource>, QString> openInBackground(const SourceChoice &choice,
+                                                                         const SourceOptions &options);
+
     Pipeline &m_pipeline;
+    SourceOpening m_opening;
+    QEventLoop *m_waitingOpen = nullptr;
+    SourceFactory m_sourceFactory;
     SuggestionLink m_link;
     Settings m_settings;
     std::optional<StereoCalibration> m_calibration;
@@ -126,6 +142,7 @@ private:
     ParameterPanel *m_parameters = nullptr;
     SourcePanel *m_sourcePanel = nullptr;
     TeleopPanel *m_teleopPanel = nullptr;
+    CameraPanel *m_cameraPanel = nullptr; // the playing source's controls, or why there are none
     TeleopView *m_teleopView = nullptr;
     std::unique_ptr<StatusReadouts> m_readouts;
     QAction *m_tintAction = nullptr;

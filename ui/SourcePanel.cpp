@@ -116,7 +116,12 @@ SourcePanel::SourcePanel(QWidget *parent)
         browse(m_path, folder, kind == Video ? tr("Videos (*.avi *.mp4 *.mkv *.mov)") : tr(kImages));
     });
     connect(m_browseRight, &QPushButton::clicked, this, [this] { browse(m_right, false, tr(kImages)); });
-    connect(m_open, &QPushButton::clicked, this, [this] { emit openRequested(choice()); });
+    connect(m_open, &QPushButton::clicked, this, [this] {
+        if (m_opening)
+            emit cancelOpenRequested();
+        else
+            emit openRequested(choice());
+    });
     connect(m_play, &QPushButton::toggled, this, [this](bool playing) {
         m_play->setText(playing ? tr("Pause") : tr("Play"));
         emit playToggled(playing);
@@ -235,6 +240,12 @@ void SourcePanel::setMessage(const QString &message, bool error)
     m_lastMessage = message;
     m_state->setText(error ? QStringLiteral("<b style='color:#dc3232'>%1</b>").arg(message.toHtmlEscaped())
                            : message.toHtmlEscaped());
+}
+
+void SourcePanel::setOpening(bool opening)
+{
+    m_opening = opening;
+    m_open->setText(opening ? tr("Cancel opening") : tr("Open source"));
 }
 
 void SourcePanel::setPlaying(bool playing)

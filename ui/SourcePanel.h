@@ -42,6 +42,9 @@ public:
     void setPlaying(bool playing);
     void setRecording(bool recording);
     void setCurrentSource(const QString &description);
+    // While a source opens in the background, "Open source" becomes "Cancel opening".
+    void setOpening(bool opening);
+    bool isOpening() const { return m_opening; }
     bool isPlaying() const;
     QString lastMessage() const { return m_lastMessage; }
 
@@ -52,6 +55,7 @@ public:
 
 signals:
     void openRequested(const stereoavoid::SourceChoice &choice);
+    void cancelOpenRequested();
     void playToggled(bool playing);
     void stepRequested();
     void recordToggled(bool recording);
@@ -70,6 +74,7 @@ private:
     QCheckBox *m_swap = nullptr;
     QDoubleSpinBox *m_fps = nullptr;
     QPushButton *m_open = nullptr;
+    bool m_opening = false;
     QPushButton *m_play = nullptr;
     QPushButton *m_step = nullptr;
     QPushButton *m_record = nullptr;

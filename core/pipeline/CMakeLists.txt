@@ -4,5 +4,6 @@ stereoavoid_add_module(pipeline
         LatestSlot.h
         FrameAnalyzer.h FrameAnalyzer.cpp
         Pipeline.h Pipeline.cpp
+        SourceOpening.h SourceOpening.cpp
     DEPENDS base decision stereo settings io capture
     PUBLIC Qt6::Core)

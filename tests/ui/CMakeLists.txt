@@ -5,3 +5,4 @@ stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES
 stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_viewpair SOURCES tst_viewpair.cpp LIBRARIES StereoAvoid::Ui)
+stereoavoid_add_test(tst_camerapanel SOURCES tst_camerapanel.cpp LIBRARIES StereoAvoid::Ui)

@@ -2,6 +2,7 @@
 // the operator's STOP (always in sight, Escape wherever the focus is, a deliberate release), plain
 // keys that stay in the field that has the focus, the two views at one scale, and a layout that
 // clips nothing at 1280x800 and 1920x1080.
+#include "core/capture/SourceFactory.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/ColorBar.h"
@@ -27,6 +28,11 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <QPushButton>
+
+#include <condition_variable>
+#include <mutex>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -232,6 +238,7 @@ private slots:
         QVERIFY(wizard->hasLiveSource());
         wizard->setBoard(ChessboardSpec{cv::Size(6, 4), 0.030});
         QVERIFY(wizard->addLivePair());
+        window.renderNow(); // a frame in flight at the pause is the newest the wizard took: on screen now
         QTRY_VERIFY_WITH_TIMEOUT(!wizard->isBusy(), 60000);
         QCOMPARE(wizard->acceptedCount(), 1);
         // The name carries the frame number; that frame's file, read raw, is what was detected.
@@ -572,6 +579,66 @@ private slots:
         MainWindow window(pipeline, Settings{});
         QVERIFY2(window.minimumSizeHint().width() <= 1024 && window.minimumSizeHint().height() <= 740,
                  qPrintable(QStringLiteral("%1x%2").arg(window.minimumSizeHint().width()).arg(window.minimumSizeHint().height())));
+    }
+
+    // A camera takes seconds to open (enumeration, Format7, its factory calibration): the window
+    // goes on meanwhile, STOP works, and the operator can cancel; a cancelled source never plays.
+    void theWindowGoesOnWhileASourceOpens()
+    {
+        std::mutex mutex;
+        std::condition_variable released;
+        bool gateOpen = false;
+        std::atomic<bool> opening{false};
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.setSourceFactory([&](const SourceChoice &, const SourceOptions &options) {
+            opening = true;
+            std::unique_lock lock(mutex);
+            released.wait(lock, [&] { return gateOpen; });
+            return openSource("sample", options);
+        });
+        window.show();
+        SourceChoice camera;
+        camera.spec = QStringLiteral("dc1394");
+        // openSource() runs the window's events until the opening ends, so the operator's part
+        // is played by a timer meanwhile: it sees the opening, presses STOP, then cancels.
+        int ticksWhileOpening = 0;
+        QString buttonText;
+        bool stoppedWhileOpening = false;
+        QTimer operatorHand;
+        connect(&operatorHand, &QTimer::timeout, [&] {
+            if (!opening.load() || !window.isOpening())
+                return;
+            if (++ticksWhileOpening == 3) {
+                buttonText = window.sourcePanel()->findChild<QPushButton *>(QStringLiteral("openSource"))->text();
+                window.stopButton()->click();
+                stoppedWhileOpening = window.suggestionLink().operatorStop();
+            } else if (ticksWhileOpening == 6) {
+                window.sourcePanel()->findChild<QPushButton *>(QStringLiteral("openSource"))->click();
+            }
+        });
+        operatorHand.start(5);
+        QVERIFY(!window.openSource(camera)); // cancelled
+        operatorHand.stop();
+        QCOMPARE(ticksWhileOpening, 6);
+        QCOMPARE(buttonText, QStringLiteral("Cancel opening"));
+        QVERIFY(stoppedWhileOpening);
+        QVERIFY2(window.sourcePanel()->lastMessage().contains(QLatin1String("cancelled")),
+                 qPrintable(window.sourcePanel()->lastMessage()));
+        QVERIFY(!window.isOpening());
+        {
+            const std::lock_guard lock(mutex);
+            gateOpen = true;
+        }
+        released.notify_all();
+        QTest::qWait(300);
+        QCOMPARE(window.framesShown(), 0);
+        QVERIFY(!pipeline.isRunning());
+        // Opened to the end, it plays.
+        opening = false;
+        QVERIFY(window.openSource(camera));
+        QTRY_VERIFY(window.framesShown() > 0);
+        pipeline.stop();
     }
 };
 
