@@ -128,18 +128,13 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     sourceOptions.swapLeftRight = options.swapLeftRight;
     sourceOptions.calibrationFolder = options.recordDir.toStdString();
     sourceOptions.camera = options.settings.camera; // a pair has none: refused by the command line
-    std::unique_ptr<FrameSource> source;
-    if (options.hasPair()) {
-        source = pairSource(options.leftFile->toStdString(), options.rightFile->toStdString(), sourceOptions);
-        if (auto opened = source->open(); !opened)
-            return fail(badInput(opened.error()));
-    } else {
-        auto opened = openSource(options.sourceSpec.value_or(QStringLiteral("sample")).toStdString(), sourceOptions);
-        if (!opened)
-            return fail(Failure{opened.error().kind == SourceError::Kind::BadSpec ? int(ExitBadUsage) : int(ExitBadInput),
-                                QString::fromStdString(opened.error().message)});
-        source = std::move(*opened);
-    }
+    auto opened = options.hasPair()
+        ? openPairSource(options.leftFile->toStdString(), options.rightFile->toStdString(), sourceOptions)
+        : openSource(options.sourceSpec.value_or(QStringLiteral("sample")).toStdString(), sourceOptions);
+    if (!opened)
+        return fail(Failure{opened.error().kind == SourceError::Kind::BadSpec ? int(ExitBadUsage) : int(ExitBadInput),
+                            QString::fromStdString(opened.error().message)});
+    std::unique_ptr<FrameSource> source = std::move(*opened);
 
     Settings settings = options.settings;
     std::optional<StereoCalibration> calibration;

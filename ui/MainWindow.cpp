@@ -419,12 +419,8 @@ std::expected<std::unique_ptr<FrameSource>, QString> MainWindow::openInBackgroun
         m_waitingOpen->quit();
     }
     SourceOpening::Open open = m_sourceFactory ? std::bind(m_sourceFactory, choice, options) : SourceOpening::Open([choice, options] {
-        if (!choice.spec.isEmpty())
-            return stereoavoid::openSource(choice.spec.toStdString(), options);
-        auto pair = pairSource(choice.left.toStdString(), choice.right.toStdString(), options);
-        if (auto done = pair->open(); !done)
-            return SourceOpening::Opened(std::unexpected(SourceError{SourceError::Kind::Unavailable, done.error()}));
-        return SourceOpening::Opened(std::move(pair));
+        return choice.spec.isEmpty() ? openPairSource(choice.left.toStdString(), choice.right.toStdString(), options)
+                                     : stereoavoid::openSource(choice.spec.toStdString(), options);
     });
     std::optional<SourceOpening::Opened> outcome;
     QEventLoop wait; // the window goes on meanwhile: a camera takes seconds to open

@@ -61,6 +61,12 @@ std::unique_ptr<FrameSource> pairSource(const std::string &left, const std::stri
     return pair;
 }
 
+std::expected<std::unique_ptr<FrameSource>, SourceError> openPairSource(const std::string &left, const std::string &right,
+                                                                        const SourceOptions &options)
+{
+    return opened(pairSource(left, right, options));
+}
+
 namespace {
 
 struct SpecParts {

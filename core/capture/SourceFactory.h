@@ -44,5 +44,8 @@ SourceError noCameraControls(const std::string &what, const CameraSettings &came
 
 // A source for one pair of image files (--left / --right).
 std::unique_ptr<FrameSource> pairSource(const std::string &left, const std::string &right, const SourceOptions &options);
+// The same, opened, as openSource returns a source: a file that cannot be read is Unavailable.
+std::expected<std::unique_ptr<FrameSource>, SourceError> openPairSource(const std::string &left, const std::string &right,
+                                                                        const SourceOptions &options);
 
 } // namespace stereoavoid
