@@ -8,6 +8,7 @@ stereoavoid_add_module(capture
         PacedClock.h PacedClock.cpp
         PairListSource.h PairListSource.cpp
         ImageSequenceSource.h ImageSequenceSource.cpp
+        NewestFrameReader.h NewestFrameReader.cpp
         SideBySideVideoSource.h SideBySideVideoSource.cpp
         SessionRecorder.h SessionRecorder.cpp
         ReplaySource.h ReplaySource.cpp

@@ -73,17 +73,21 @@ std::unique_ptr<SideBySideVideoSource> SideBySideVideoSource::v4l2Camera(int ind
 
 std::expected<void, std::string> SideBySideVideoSource::openDevice()
 {
-    const std::lock_guard lock(m_mutex);
+    // A new device each time: a reader of an earlier opening may still hold the old one.
+    const auto fresh = std::make_shared<Device>();
+    m_device.store(fresh);
+    const std::lock_guard lock(fresh->mutex);
+    cv::VideoCapture &capture = fresh->capture;
     reportStatus(SourceState::Searching);
     bool opened = false;
     try {
         if (m_path.empty()) {
-            opened = m_capture.open(m_index, cv::CAP_V4L2);
+            opened = capture.open(m_index, cv::CAP_V4L2);
         } else {
             std::error_code ec;
             if (!std::filesystem::exists(m_path, ec))
                 return std::unexpected(m_path + ": no such file");
-            opened = m_capture.open(m_path);
+            opened = capture.open(m_path);
         }
     } catch (const cv::Exception &e) {
         return std::unexpected(m_description + ": " + e.msg);
@@ -92,54 +96,124 @@ std::expected<void, std::string> SideBySideVideoSource::openDevice()
         return std::unexpected(m_path.empty()
                                    ? m_description + ": no V4L2 camera at /dev/video" + std::to_string(m_index)
                                    : m_path + ": not a video OpenCV can read");
-    const double fps = m_path.empty() ? 0.0 : m_capture.get(cv::CAP_PROP_FPS);
+    const double fps = m_path.empty() ? 0.0 : capture.get(cv::CAP_PROP_FPS);
     m_clock.setPeriod(m_options.realTime && fps > 0.0 ? std::chrono::microseconds(static_cast<long long>(1e6 / fps))
                                                       : std::chrono::microseconds(0));
     m_clock.restart();
     m_frameNumber = 0;
+    if (m_path.empty()) {
+        const std::shared_ptr<Device> device = fresh;
+        const std::string description = m_description;
+        m_skippedBefore = m_skipped.load();
+        m_reader.store(std::make_shared<NewestFrameReader>(
+            [device, description]() -> std::expected<cv::Mat, std::string> {
+                const std::lock_guard deviceLock(device->mutex);
+                cv::Mat frame;
+                try {
+                    if (device->capture.read(frame) && !frame.empty())
+                        return frame;
+                } catch (const cv::Exception &e) {
+                    return std::unexpected(description + ": " + e.msg);
+                }
+                return std::unexpected(description + ": no frame from the camera");
+            },
+            [device] {
+                const std::lock_guard deviceLock(device->mutex);
+                device->capture.release();
+            }));
+    }
     reportStatus(SourceState::Streaming);
     return {};
 }
 
-std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFrame(std::chrono::milliseconds)
+std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFrame(std::chrono::milliseconds timeout)
+{
+    return m_path.empty() ? grabFromCamera(timeout) : grabFromFile();
+}
+
+std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFromCamera(std::chrono::milliseconds timeout)
+{
+    const std::shared_ptr<NewestFrameReader> reader = m_reader.load();
+    if (!reader)
+        return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_description + ": closed"});
+    NewestFrameReader::Result result = reader->waitForNewest(timeout);
+    m_skipped = m_skippedBefore + reader->framesSkipped();
+    switch (result.kind) {
+    case NewestFrameReader::Result::Kind::Frame: break;
+    case NewestFrameReader::Result::Kind::Timeout:
+        return std::unexpected(GrabError{GrabError::Kind::Timeout, m_description + ": no frame yet"});
+    case NewestFrameReader::Result::Kind::Stopped:
+        return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_description + ": closed"});
+    case NewestFrameReader::Result::Kind::Failed:
+        return std::unexpected(GrabError{GrabError::Kind::Failed, result.error});
+    }
+    return split(result.frame);
+}
+
+std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFromFile()
 {
     if (!m_clock.waitForNextFrame())
         return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_description + ": closed"});
-    const std::lock_guard lock(m_mutex);
-    if (!m_capture.isOpened())
+    const std::shared_ptr<Device> device = m_device.load();
+    const std::lock_guard lock(device->mutex);
+    cv::VideoCapture &capture = device->capture;
+    if (!capture.isOpened())
         return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_description + ": closed"});
-    bool read = m_capture.read(m_frame);
-    if (!read && !m_path.empty() && m_options.loop && m_frameNumber > 0) {
-        m_capture.set(cv::CAP_PROP_POS_FRAMES, 0);
-        read = m_capture.read(m_frame);
+    bool read = capture.read(m_frame);
+    if (!read && m_options.loop && m_frameNumber > 0) {
+        capture.set(cv::CAP_PROP_POS_FRAMES, 0);
+        read = capture.read(m_frame);
     }
-    if (!read || m_frame.empty()) {
-        if (m_path.empty())
-            return std::unexpected(GrabError{GrabError::Kind::Failed, m_description + ": no frame from the camera"});
+    if (!read || m_frame.empty())
         return std::unexpected(GrabError{GrabError::Kind::EndOfStream, m_description + ": end of the video"});
-    }
-    if (m_frame.cols < 2 || m_frame.cols % 2 != 0)
+    return split(m_frame);
+}
+
+std::expected<CapturedPair, GrabError> SideBySideVideoSource::split(const cv::Mat &frame)
+{
+    if (frame.cols < 2 || frame.cols % 2 != 0)
         return std::unexpected(GrabError{GrabError::Kind::Failed,
                                          m_description + ": a side-by-side frame needs an even width, this one is "
-                                             + std::to_string(m_frame.cols) + " px"});
-    const int half = m_frame.cols / 2;
+                                             + std::to_string(frame.cols) + " px"});
+    const int half = frame.cols / 2;
     CapturedPair pair;
-    pair.left = m_frame.colRange(0, half).clone();
-    pair.right = m_frame.colRange(half, m_frame.cols).clone();
+    pair.left = frame.colRange(0, half).clone();
+    pair.right = frame.colRange(half, frame.cols).clone();
     pair.origin = m_description + "#" + std::to_string(m_frameNumber++);
     return pair;
 }
 
-std::vector<CameraFeatureState> SideBySideVideoSource::cameraFeatures()
+long long SideBySideVideoSource::framesSkipped() const
 {
-    const std::lock_guard lock(m_mutex);
-    return readFeatures();
+    return m_skipped.load();
 }
 
-std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures()
+std::vector<CameraFeatureState> SideBySideVideoSource::cameraFeatures()
+{
+    const std::shared_ptr<Device> device = m_device.load();
+    std::unique_lock lock(device->mutex, std::chrono::milliseconds(kDeviceBusyMs));
+    if (!lock.owns_lock()) {
+        std::vector<CameraFeatureState> states;
+        for (const CameraFeature feature : kCameraFeatures) {
+            CameraFeatureState state;
+            state.feature = feature;
+            state.unavailableReason = busyMessage();
+            states.push_back(std::move(state));
+        }
+        return states;
+    }
+    return readFeatures(device->capture);
+}
+
+std::string SideBySideVideoSource::busyMessage() const
+{
+    return m_description + " is busy: a read has waited for the camera over " + std::to_string(kDeviceBusyMs) + " ms";
+}
+
+std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures(cv::VideoCapture &capture)
 {
     std::vector<CameraFeatureState> states;
-    const bool open = m_capture.isOpened();
+    const bool open = capture.isOpened();
     const DeviceFile device(open ? "/dev/video" + std::to_string(m_index) : std::string());
     for (const CameraFeature feature : kCameraFeatures) {
         CameraFeatureState state;
@@ -157,8 +231,8 @@ std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures()
             state.hasManual = time.has_value();
             take(time);
             // V4L2 counts whole steps of 100 us: raw units, like a register's.
-            state.current.automatic = state.hasAuto && m_capture.get(cv::CAP_PROP_AUTO_EXPOSURE) != kExposureManual;
-            state.current.value = time ? m_capture.get(cv::CAP_PROP_EXPOSURE) : 0.0;
+            state.current.automatic = state.hasAuto && capture.get(cv::CAP_PROP_AUTO_EXPOSURE) != kExposureManual;
+            state.current.value = time ? capture.get(cv::CAP_PROP_EXPOSURE) : 0.0;
             break;
         }
         case CameraFeature::Gain: {
@@ -166,7 +240,7 @@ std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures()
             state.hasManual = gain.has_value();
             take(gain);
             state.current.automatic = false;
-            state.current.value = gain ? m_capture.get(cv::CAP_PROP_GAIN) : 0.0;
+            state.current.value = gain ? capture.get(cv::CAP_PROP_GAIN) : 0.0;
             break;
         }
         case CameraFeature::Shutter:
@@ -174,7 +248,7 @@ std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures()
             break;
         case CameraFeature::WhiteBalance:
             state.hasAuto = queryControl(device.fd(), V4L2_CID_AUTO_WHITE_BALANCE).has_value();
-            state.current.automatic = state.hasAuto && m_capture.get(cv::CAP_PROP_AUTO_WB) != 0.0;
+            state.current.automatic = state.hasAuto && capture.get(cv::CAP_PROP_AUTO_WB) != 0.0;
             break;
         }
         state.available = open && (state.hasAuto || state.hasManual);
@@ -190,19 +264,23 @@ std::vector<CameraFeatureState> SideBySideVideoSource::readFeatures()
 std::expected<void, std::string> SideBySideVideoSource::setCameraFeature(CameraFeature feature,
                                                                         const CameraFeatureValue &value)
 {
-    const std::lock_guard lock(m_mutex);
-    const std::vector<CameraFeatureState> states = readFeatures();
+    const std::shared_ptr<Device> device = m_device.load();
+    std::unique_lock lock(device->mutex, std::chrono::milliseconds(kDeviceBusyMs));
+    if (!lock.owns_lock())
+        return std::unexpected(busyMessage());
+    cv::VideoCapture &capture = device->capture;
+    const std::vector<CameraFeatureState> states = readFeatures(capture);
     const CameraFeatureState &state = states.at(static_cast<std::size_t>(feature));
     if (auto allowed = checkCameraFeatureValue(state, value); !allowed)
         return std::unexpected(m_description + ": " + allowed.error());
     bool set = true;
     switch (feature) {
     case CameraFeature::Exposure:
-        set = m_capture.set(cv::CAP_PROP_AUTO_EXPOSURE, value.automatic ? kExposureAuto : kExposureManual)
-            && (value.automatic || m_capture.set(cv::CAP_PROP_EXPOSURE, value.value));
+        set = capture.set(cv::CAP_PROP_AUTO_EXPOSURE, value.automatic ? kExposureAuto : kExposureManual)
+            && (value.automatic || capture.set(cv::CAP_PROP_EXPOSURE, value.value));
         break;
-    case CameraFeature::Gain: set = m_capture.set(cv::CAP_PROP_GAIN, value.value); break;
-    case CameraFeature::WhiteBalance: set = m_capture.set(cv::CAP_PROP_AUTO_WB, 1.0); break;
+    case CameraFeature::Gain: set = capture.set(cv::CAP_PROP_GAIN, value.value); break;
+    case CameraFeature::WhiteBalance: set = capture.set(cv::CAP_PROP_AUTO_WB, 1.0); break;
     case CameraFeature::Shutter: set = false; break; // refused by checkCameraFeatureValue
     }
     if (!set)
@@ -214,8 +292,14 @@ std::expected<void, std::string> SideBySideVideoSource::setCameraFeature(CameraF
 void SideBySideVideoSource::closeDevice()
 {
     m_clock.cancel();
-    const std::lock_guard lock(m_mutex);
-    m_capture.release();
+    if (const std::shared_ptr<NewestFrameReader> reader = m_reader.exchange(nullptr)) {
+        // The reader releases the camera when its read returns; closing does not wait for it.
+        reader->stop();
+        return;
+    }
+    const std::shared_ptr<Device> device = m_device.load();
+    const std::lock_guard lock(device->mutex);
+    device->capture.release();
 }
 
 } // namespace stereoavoid

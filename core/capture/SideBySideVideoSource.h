@@ -1,10 +1,13 @@
 #pragma once
 
 #include "core/capture/FrameSource.h"
+#include "core/capture/NewestFrameReader.h"
 #include "core/capture/PacedClock.h"
 
 #include <opencv2/videoio.hpp>
 
+#include <atomic>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -19,6 +22,10 @@ namespace stereoavoid {
 // white balance (CAP_PROP_AUTO_WB; OpenCV offers V4L2 a temperature, not U,V). No shutter: a
 // V4L2 camera's shutter is its exposure time. OpenCV reports no ranges, so they are read from
 // the device (VIDIOC_QUERYCTRL). A video file has no controls.
+//
+// A camera is read on a thread of its own (NewestFrameReader): grab() takes the newest frame and
+// counts the older ones as skipped, and closing never waits for OpenCV's blocking read. Camera
+// controls wait at most kDeviceBusyMs for a read under way, then report the camera busy.
 class SideBySideVideoSource : public FrameSource, private CameraControls
 {
 public:
@@ -33,6 +40,9 @@ public:
     std::string description() const override { return m_description; }
     bool isLive() const override { return m_path.empty(); }
     CameraControls *cameraControls() override { return m_path.empty() ? this : nullptr; }
+    long long framesSkipped() const override;
+
+    static constexpr int kDeviceBusyMs = 500;
 
 protected:
     std::expected<void, std::string> openDevice() override;
@@ -44,14 +54,28 @@ private:
 
     std::vector<CameraFeatureState> cameraFeatures() override;
     std::expected<void, std::string> setCameraFeature(CameraFeature feature, const CameraFeatureValue &value) override;
-    std::vector<CameraFeatureState> readFeatures(); // m_mutex held
+    std::expected<CapturedPair, GrabError> grabFromFile();
+    std::expected<CapturedPair, GrabError> grabFromCamera(std::chrono::milliseconds timeout);
+    std::expected<CapturedPair, GrabError> split(const cv::Mat &frame);
+    std::vector<CameraFeatureState> readFeatures(cv::VideoCapture &capture); // the device's mutex held
+    std::string busyMessage() const;
+
+    // VideoCapture is not thread-safe: reads, controls and release take the mutex. Shared with
+    // a camera's reader thread, which may outlive the source by one read.
+    struct Device {
+        std::timed_mutex mutex;
+        cv::VideoCapture capture;
+    };
 
     std::string m_description;
     std::string m_path; // empty for a camera
     int m_index = -1;
     Options m_options;
-    std::mutex m_mutex; // VideoCapture is not thread-safe: grab and release never overlap
-    cv::VideoCapture m_capture;
+    std::atomic<std::shared_ptr<Device>> m_device{std::make_shared<Device>()};
+    // A camera's, while open. Shared, because close() may come while grab() waits on it.
+    std::atomic<std::shared_ptr<NewestFrameReader>> m_reader;
+    long long m_skippedBefore = 0; // by readers of earlier openings
+    std::atomic<long long> m_skipped{0};
     cv::Mat m_frame;
     PacedClock m_clock;
     long long m_frameNumber = 0;

@@ -8,3 +8,4 @@ stereoavoid_add_test(tst_dc1394cameralist SOURCES tst_dc1394cameralist.cpp FakeD
 stereoavoid_add_test(tst_filesources SOURCES tst_filesources.cpp LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_sessionrecorder SOURCES tst_sessionrecorder.cpp LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_cameracontrols SOURCES tst_cameracontrols.cpp LIBRARIES StereoAvoid::Capture)
+stereoavoid_add_test(tst_newestframereader SOURCES tst_newestframereader.cpp LIBRARIES StereoAvoid::Capture)
