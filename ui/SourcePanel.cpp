@@ -9,7 +9,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
 #include <QPushButton>
+#include <QThread>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -27,6 +29,7 @@ const char *const kImages = "Images (*.png *.jpg *.jpeg *.pgm *.ppm *.bmp *.tif 
 SourcePanel::SourcePanel(QWidget *parent)
     : QWidget(parent)
     , m_dialogs(std::make_shared<FileDialogs>())
+    , m_cameraFinder(&listCameras)
 {
     auto *layout = new QVBoxLayout(this);
     auto *form = new QFormLayout;
@@ -40,6 +43,17 @@ SourcePanel::SourcePanel(QWidget *parent)
     m_kind->addItem(tr("Side-by-side video"), Video);
     m_kind->addItem(tr("Recording"), Recording);
     form->addRow(tr("Source"), m_kind);
+
+    m_cameras = new QComboBox(this);
+    m_cameras->setObjectName(QStringLiteral("cameraPicker"));
+    m_cameras->setToolTip(tr("The cameras found on this machine, as --list-cameras lists them"));
+    m_findCameras = new QPushButton(tr("Find"), this);
+    m_findCameras->setObjectName(QStringLiteral("findCameras"));
+    m_findCameras->setToolTip(tr("Search the IEEE-1394 bus and the V4L2 devices again"));
+    auto *cameraRow = new QHBoxLayout;
+    cameraRow->addWidget(m_cameras, 1);
+    cameraRow->addWidget(m_findCameras);
+    form->addRow(tr("Camera"), cameraRow);
 
     m_path = new QLineEdit(this);
     m_path->setObjectName(QStringLiteral("sourcePath"));
@@ -110,6 +124,8 @@ SourcePanel::SourcePanel(QWidget *parent)
     layout->addStretch(1);
 
     connect(m_kind, &QComboBox::currentIndexChanged, this, &SourcePanel::updateFields);
+    connect(m_findCameras, &QPushButton::clicked, this, &SourcePanel::findCameras);
+    connect(m_cameras, &QComboBox::activated, this, &SourcePanel::pickCamera);
     connect(m_browse, &QPushButton::clicked, this, [this] {
         const int kind = m_kind->currentData().toInt();
         const bool folder = kind == Folder || kind == Recording;
@@ -143,6 +159,11 @@ void SourcePanel::updateFields()
     m_browseRight->setEnabled(kind == Pair);
     m_loop->setEnabled(kind == Folder || kind == Video || kind == Recording || kind == Pair);
     m_fps->setEnabled(kind != Camera && kind != UsbCamera);
+    const bool camera = kind == Camera || kind == UsbCamera;
+    m_cameras->setEnabled(camera && !m_searchingCameras);
+    m_findCameras->setEnabled(camera && !m_searchingCameras);
+    if (camera && !m_camerasSearched && !m_searchingCameras)
+        findCameras();
     switch (kind) {
     case Camera: m_path->setPlaceholderText(tr("GUID (hex), empty: the only Bumblebee2")); break;
     case UsbCamera: m_path->setPlaceholderText(tr("device number, 0 for /dev/video0")); break;
@@ -152,6 +173,60 @@ void SourcePanel::updateFields()
     case Recording: m_path->setPlaceholderText(tr("folder of a recorded session")); break;
     default: m_path->setPlaceholderText(QString()); break;
     }
+}
+
+void SourcePanel::findCameras()
+{
+    if (m_searchingCameras)
+        return;
+    m_searchingCameras = true;
+    m_cameras->clear();
+    m_cameras->addItem(tr("Searching for cameras..."));
+    updateFields();
+    // The thread outlives the panel if it must: it posts its result only to a panel that exists.
+    auto result = std::make_shared<CameraSearch>();
+    QThread *search = QThread::create([finder = m_cameraFinder, result] { *result = finder(); });
+    const QPointer<SourcePanel> panel(this);
+    connect(search, &QThread::finished, search, [panel, search, result] {
+        search->deleteLater();
+        if (panel)
+            panel->showCameras(*result);
+    });
+    search->start();
+}
+
+void SourcePanel::showCameras(const CameraSearch &search)
+{
+    m_searchingCameras = false;
+    m_camerasSearched = true;
+    m_cameras->clear();
+    QStringList problems;
+    for (const std::string &problem : search.problems)
+        problems << QString::fromStdString(problem);
+    if (search.cameras.empty()) {
+        m_cameras->addItem(problems.isEmpty() ? tr("no camera found")
+                                              : tr("no camera found (%1)").arg(problems.join(QStringLiteral("; "))));
+    } else {
+        m_cameras->addItem(tr("%n camera(s) found: choose one", nullptr, static_cast<int>(search.cameras.size())));
+        for (const CameraListing &camera : search.cameras)
+            m_cameras->addItem(QString::fromStdString(formatCameraListing(camera)), QString::fromStdString(camera.spec));
+    }
+    m_cameras->setToolTip(problems.isEmpty() ? tr("The cameras found on this machine, as --list-cameras lists them")
+                                             : problems.join(QLatin1Char('\n')));
+    updateFields();
+    emit cameraSearchFinished();
+}
+
+void SourcePanel::pickCamera(int index)
+{
+    const QString spec = m_cameras->itemData(index).toString();
+    if (spec.isEmpty())
+        return;
+    SourceChoice picked = choice();
+    picked.spec = spec;
+    picked.left.clear();
+    picked.right.clear();
+    showChoice(picked);
 }
 
 void SourcePanel::browse(QLineEdit *field, bool folder, const QString &filter)

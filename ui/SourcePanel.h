@@ -1,9 +1,11 @@
 #pragma once
 
+#include "core/capture/CameraList.h"
 #include "core/capture/FrameSource.h"
 
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 
 class QCheckBox;
@@ -28,7 +30,8 @@ struct SourceChoice {
 
 // Choosing the source (sample, camera, pair, folder, video, recording), playing, pausing,
 // stepping and recording, and the source's state (searching, streaming, reconnecting,
-// failed: why) shown in place, never as a dialog.
+// failed: why) shown in place, never as a dialog. The camera picker lists what --list-cameras
+// lists; the search runs on a thread of its own (opening V4L2 devices takes time).
 class SourcePanel : public QWidget
 {
     Q_OBJECT
@@ -37,6 +40,12 @@ public:
     explicit SourcePanel(QWidget *parent = nullptr);
 
     void setFileDialogs(std::shared_ptr<FileDialogs> dialogs);
+    // How cameras are found: listCameras() unless a test gives another.
+    using CameraFinder = std::function<CameraSearch()>;
+    void setCameraFinder(CameraFinder finder) { m_cameraFinder = std::move(finder); }
+    // Searches again; the picker fills when the search ends (cameraSearchFinished).
+    void findCameras();
+    bool isSearchingCameras() const { return m_searchingCameras; }
     void setStatus(const SourceStatus &status);
     void setMessage(const QString &message, bool error);
     void setPlaying(bool playing);
@@ -59,13 +68,21 @@ signals:
     void playToggled(bool playing);
     void stepRequested();
     void recordToggled(bool recording);
+    void cameraSearchFinished();
 
 private:
     void updateFields();
+    void showCameras(const CameraSearch &search);
+    void pickCamera(int index);
     void browse(QLineEdit *field, bool folder, const QString &filter);
 
     std::shared_ptr<FileDialogs> m_dialogs;
+    CameraFinder m_cameraFinder;
+    bool m_searchingCameras = false;
+    bool m_camerasSearched = false;
     QComboBox *m_kind = nullptr;
+    QComboBox *m_cameras = nullptr;
+    QPushButton *m_findCameras = nullptr;
     QLineEdit *m_path = nullptr;
     QPushButton *m_browse = nullptr;
     QLineEdit *m_right = nullptr;

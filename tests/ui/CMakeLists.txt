@@ -6,3 +6,4 @@ stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIB
 stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_viewpair SOURCES tst_viewpair.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_camerapanel SOURCES tst_camerapanel.cpp LIBRARIES StereoAvoid::Ui)
+stereoavoid_add_test(tst_sourcepanel SOURCES tst_sourcepanel.cpp LIBRARIES StereoAvoid::Ui)
