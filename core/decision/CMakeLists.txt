@@ -1,5 +1,5 @@
 # decision: window statistics, the three methods, their parameters, histograms, the nearest
-# obstacle. Plain C++ on the disparity map.
+# obstacle, the hysteresis on the suggestion. Plain C++ on the disparity map.
 stereoavoid_add_module(decision
     SOURCES
         Direction.h Direction.cpp
@@ -9,4 +9,5 @@ stereoavoid_add_module(decision
         WindowHistogram.h WindowHistogram.cpp
         NearestObstacle.h NearestObstacle.cpp
         MapHealth.h MapHealth.cpp
+        SuggestionStabilizer.h SuggestionStabilizer.cpp
     DEPENDS base disparity)

@@ -2,7 +2,6 @@
 # that links QtNetwork.
 stereoavoid_add_module(teleop
     SOURCES
-        SuggestionStabilizer.h SuggestionStabilizer.cpp
         TeleopClock.h TeleopClock.cpp
         SuggestionStream.h SuggestionStream.cpp
         SuggestionLink.h SuggestionLink.cpp

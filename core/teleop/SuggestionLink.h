@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/pipeline/FrameAnalyzer.h"
-#include "core/teleop/SuggestionStabilizer.h"
+#include "core/decision/SuggestionStabilizer.h"
 #include "core/teleop/SuggestionStream.h"
 #include "core/teleop/TeleopClock.h"
 

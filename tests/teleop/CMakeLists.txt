@@ -1,2 +1,1 @@
-stereoavoid_add_test(tst_suggestionstabilizer SOURCES tst_suggestionstabilizer.cpp LIBRARIES StereoAvoid::Teleop)
 stereoavoid_add_test(tst_suggestionlink SOURCES tst_suggestionlink.cpp LIBRARIES StereoAvoid::Teleop)

@@ -1,4 +1,4 @@
-#include "core/teleop/SuggestionStabilizer.h"
+#include "core/decision/SuggestionStabilizer.h"
 
 namespace stereoavoid {
 

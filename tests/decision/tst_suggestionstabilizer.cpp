@@ -1,5 +1,5 @@
 // Hysteresis on the suggestion: a new direction must persist before it is suggested.
-#include "core/teleop/SuggestionStabilizer.h"
+#include "core/decision/SuggestionStabilizer.h"
 
 #include <QTest>
 
