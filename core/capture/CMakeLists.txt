@@ -3,6 +3,7 @@
 stereoavoid_add_module(capture
     SOURCES
         CameraControls.h CameraControls.cpp
+        RobotDrive.h
         CameraList.h CameraList.cpp
         FrameSource.h FrameSource.cpp
         PacedClock.h PacedClock.cpp
@@ -23,6 +24,6 @@ stereoavoid_add_module(capture
         dc1394/Bumblebee2Camera.h dc1394/Bumblebee2Camera.cpp
         dc1394/Bumblebee2Features.h dc1394/Bumblebee2Features.cpp
         dc1394/Dc1394CameraList.h dc1394/Dc1394CameraList.cpp
-    DEPENDS base calibration settings io
+    DEPENDS base decision calibration settings io
     PUBLIC Qt6::Core opencv_core
     PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio PkgConfig::DC1394)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/capture/CameraControls.h"
+#include "core/capture/RobotDrive.h"
 
 #include <opencv2/core.hpp>
 
@@ -9,10 +10,20 @@
 #include <cstdint>
 #include <expected>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 
 namespace stereoavoid {
+
+// What a simulated source knows exactly about a frame, beyond its pixels.
+struct FrameTruth {
+    cv::Mat1f disparity; // of the left view, in pixels at the frame's size; 0 = at infinity (sky)
+    double x = 0.0;      // the robot's pose when the frame was taken: world frame, metres
+    double y = 0.0;
+    double headingDeg = 0.0;
+    int collisions = 0; // until this frame
+};
 
 // One stereo pair as a source delivers it, before rectification.
 struct CapturedPair {
@@ -23,6 +34,7 @@ struct CapturedPair {
     // where it has one, else the moment grab() received the frame.
     std::int64_t timestampUs = 0;
     std::string origin;           // where it came from: file names, a camera GUID
+    std::shared_ptr<const FrameTruth> truth; // a simulated source's; null for the others
 };
 
 // What a source is doing, for whoever shows it to the operator.
@@ -65,6 +77,8 @@ public:
     virtual CameraControls *cameraControls() { return nullptr; }
     // Frames the device delivered that no grab returned (a newer one had come), since construction.
     virtual long long framesSkipped() const { return 0; }
+    // A simulated robot that the suggestions move (closed loop); none for real sources.
+    virtual RobotDrive *robotDrive() { return nullptr; }
 
     void setStatusListener(StatusListener listener);
     SourceStatus status() const;

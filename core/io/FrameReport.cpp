@@ -77,6 +77,17 @@ QJsonObject toJson(const FrameReport &report)
                                                  {"baseline_m", c.baseline()},
                                                  {"threshold_m", finiteOrNull(c.depthOf(p.threshold))}});
     }
+    if (report.simulation) {
+        const SimulationReport &sim = *report.simulation;
+        const Decisions &gt = sim.groundTruth;
+        object.insert("sim", QJsonObject{{"x", sim.x},
+                                         {"y", sim.y},
+                                         {"heading_deg", sim.headingDeg},
+                                         {"collisions", sim.collisions},
+                                         {"gt_decisions", QJsonObject{{"mean", text(toString(gt.mean))},
+                                                                      {"threshold", text(toString(gt.threshold))},
+                                                                      {"multi", text(toString(gt.multi))}}}});
+    }
     return object;
 }
 

@@ -13,6 +13,16 @@
 
 namespace stereoavoid {
 
+// A simulated frame's truth (SPEC 4c): where the robot was, and what the three methods say on
+// the exact disparity with the same settings.
+struct SimulationReport {
+    double x = 0.0;
+    double y = 0.0;
+    double headingDeg = 0.0;
+    int collisions = 0;
+    Decisions groundTruth;
+};
+
 // What one processed frame tells its consumers: the headless JSON line, reports, the stream.
 struct FrameReport {
     long long frame = 0;
@@ -22,6 +32,7 @@ struct FrameReport {
     std::vector<std::pair<std::string, double>> timingsMs; // stage name, milliseconds
     std::optional<StereoCalibration> calibration;          // distances beside pixels when known
     std::vector<std::string> warnings;                     // a map that makes no sense, and why
+    std::optional<SimulationReport> simulation;            // a simulated source's frames only
 };
 
 // The SPEC's JSON object (section 5). A mean that is not a number (policy exclude with no valid

@@ -6,4 +6,5 @@ stereoavoid_add_module(pipeline
         Pipeline.h Pipeline.cpp
         SourceOpening.h SourceOpening.cpp
     DEPENDS base decision stereo settings io capture
-    PUBLIC Qt6::Core)
+    PUBLIC Qt6::Core
+    PRIVATE opencv_imgproc)

@@ -3,6 +3,8 @@
 #include "core/base/Stopwatch.h"
 #include "core/decision/Decision.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <chrono>
 
 namespace stereoavoid {
@@ -18,6 +20,20 @@ void setTiming(FrameReport &report, const std::string &stage, double ms)
         }
     }
     report.timingsMs.emplace_back(stage, ms);
+}
+
+// The exact map at the processed size: a downscaled frame has disparities divided too.
+DisparityMap groundTruthAt(const FrameTruth &truth, const DisparityMap &processed)
+{
+    DisparityMap map;
+    if (truth.disparity.size() == processed.pixels.size()) {
+        map.pixels = truth.disparity.clone();
+    } else {
+        cv::Mat resized;
+        cv::resize(truth.disparity, resized, processed.pixels.size(), 0, 0, cv::INTER_NEAREST);
+        map.pixels = cv::Mat1f(resized * (static_cast<double>(processed.width()) / truth.disparity.cols));
+    }
+    return map;
 }
 
 } // namespace
@@ -52,6 +68,11 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     result.report.source = pair.origin;
     result.report.calibration = m_processor.calibration();
     result.report.timingsMs = {{"rectify", frame->rectifyMs}, {"match", frame->matchMs}};
+    if (pair.truth) {
+        result.groundTruth = groundTruthAt(*pair.truth, result.disparity);
+        result.report.simulation = SimulationReport{pair.truth->x, pair.truth->y, pair.truth->headingDeg,
+                                                    pair.truth->collisions, {}};
+    }
     result = decideAgain(result, m_settings.decisionParameters());
     result.report.warnings = m_health.update(result.report.decision.stats);
     return result;
@@ -63,6 +84,8 @@ FrameResult FrameAnalyzer::decideAgain(const FrameResult &previous, const Decisi
     const auto start = std::chrono::steady_clock::now();
     result.report.parameters = parameters;
     result.report.decision = evaluate(result.disparity, parameters);
+    if (result.report.simulation && !result.groundTruth.empty())
+        result.report.simulation->groundTruth = evaluate(result.groundTruth, parameters).decisions;
     setTiming(result.report, "decide", millisecondsSince(start));
     return result;
 }

@@ -20,6 +20,7 @@ struct FrameResult {
     cv::Mat rawLeft;        // the pair as captured (shared, not copied): calibration needs it raw
     cv::Mat rawRight;
     DisparityMap disparity;
+    DisparityMap groundTruth; // a simulated frame's exact map at the processed size; else empty
     std::int64_t captureTimestampUs = 0;
 };
 

@@ -267,7 +267,8 @@ void Pipeline::captureLoop(std::stop_token stop)
             while (!stop.stop_requested() && !m_frames.waitUntilEmpty(kIdleWait)) {
             }
         }
-        if (!m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow}))
+        std::shared_ptr<FrameSource> driven = source->robotDrive() ? source : nullptr;
+        if (!m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow, std::move(driven)}))
             ++m_inFlight;
     }
 }
@@ -319,6 +320,8 @@ void Pipeline::processLoop(std::stop_token stop)
                 m_lastJob = *job;
         }
         auto frame = analyzer.analyze(job->pair);
+        // A frame that could not be analysed stops a driven robot: nothing is known.
+        drive(*job, frame ? frame->report.decision.suggestion : Direction::Stop);
         if (!frame) {
             --m_inFlight;
             notify(Message::Kind::Error, QString::fromStdString(frame.error()), job->generation);
@@ -340,6 +343,30 @@ void Pipeline::processLoop(std::stop_token stop)
         publish(std::move(result), job->generation);
         --m_inFlight;
     }
+}
+
+void Pipeline::setDriveHold(StabilizerOptions hold)
+{
+    const std::lock_guard lock(m_mutex);
+    m_driveHold = hold;
+}
+
+void Pipeline::drive(const Job &job, Direction suggestion)
+{
+    if (!job.source)
+        return;
+    RobotDrive *robot = job.source->robotDrive();
+    if (!robot)
+        return;
+    DriveCommand command;
+    command.sequence = job.pair.sequence;
+    command.suggestion = suggestion;
+    command.operatorStop = m_operatorStop;
+    {
+        const std::lock_guard lock(m_mutex);
+        command.hold = m_driveHold;
+    }
+    robot->drive(command);
 }
 
 std::expected<void, std::string> Pipeline::startRecording(const QString &folder)

@@ -83,6 +83,12 @@ public:
     long long stopRecording();
     bool isRecording() const;
 
+    // Closed loop: a source with a robot (a simulated course) is driven by each frame's
+    // suggestion on the processing thread, before its next frame is taken, with this hysteresis
+    // (in the source's own time) and the operator's STOP.
+    void setDriveHold(StabilizerOptions hold);
+    void setOperatorStop(bool stopped) { m_operatorStop = stopped; }
+
     // No frame waiting, none being processed, no result undelivered.
     bool isIdle() const;
     bool isRunning() const { return m_running.load(); }
@@ -112,6 +118,7 @@ private:
         double waitMs = 0.0;
         std::uint64_t generation = 0;
         long long skipped = 0; // by the source until this frame
+        std::shared_ptr<FrameSource> source; // whose robot the frame's suggestion drives, if it has one
     };
     struct StampedResult {
         PipelineResult result;
@@ -138,6 +145,7 @@ private:
     void deliver();
     void deliverMessages();
     void countInto(PipelineMeasurements &measurements) const;
+    void drive(const Job &job, Direction suggestion);
 
     mutable std::mutex m_mutex; // guards the fields below it that are shared across threads
     Settings m_settings;
@@ -146,6 +154,7 @@ private:
     bool m_decisionChanged = false;
     bool m_calibrationChanged = false;
     bool m_sourceChanged = false;
+    StabilizerOptions m_driveHold;
     std::optional<FrameResult> m_lastFrame; // for decision-only changes; of this generation only
     std::optional<Job> m_lastJob;           // for matcher changes while paused; likewise
     std::atomic<std::uint64_t> m_generation{0};       // results, errors, the end; new at stop() and setSource()
@@ -162,6 +171,7 @@ private:
     std::atomic<long long> m_frameLimit{-1};
     std::atomic<bool> m_running{false};
     std::atomic<bool> m_paused{false};
+    std::atomic<bool> m_operatorStop{false};
     std::atomic<int> m_stepsRequested{0};
     std::mutex m_pauseMutex;
     std::condition_variable m_pauseChanged;
