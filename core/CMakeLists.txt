@@ -3,12 +3,12 @@
 #
 # The modules in their one order: a module may include and link only the modules before it.
 #
-#   base < disparity < decision < calibration < stereo < settings < io < capture < pipeline < teleop
+#   base < disparity < decision < calibration < stereo < settings < io < capture < sim < pipeline < teleop
 #
 # The simulator's place is between capture and pipeline (a source like the others, fed by the
 # pipeline's suggestions). Ground handling belongs in decision. Only teleop links QtNetwork and
 # only capture links libdc1394. tests/architecture checks every #include against this order.
-set(STEREOAVOID_MODULES base disparity decision calibration stereo settings io capture pipeline teleop
+set(STEREOAVOID_MODULES base disparity decision calibration stereo settings io capture sim pipeline teleop
     CACHE INTERNAL "core's modules, lowest first")
 
 # stereoavoid_add_module(NAME SOURCES ... [DEPENDS lower modules] [PUBLIC libs] [PRIVATE libs])

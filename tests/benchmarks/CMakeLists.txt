@@ -12,3 +12,6 @@ target_compile_definitions(bench_pipeline PRIVATE STEREOAVOID_SOURCE_DIR="${PROJ
 add_executable(bench_sad bench_sad.cpp)
 target_link_libraries(bench_sad PRIVATE StereoAvoid::Core StereoAvoid::Warnings)
 target_compile_definitions(bench_sad PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE StereoAvoid::Sim StereoAvoid::Stereo StereoAvoid::Warnings)
