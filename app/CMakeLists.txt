@@ -4,6 +4,7 @@ add_library(stereoavoid_app STATIC
     ExitCode.h
     FrameOutputs.h FrameOutputs.cpp
     HeadlessRun.h HeadlessRun.cpp
+    EvaluateRun.h EvaluateRun.cpp
     SourceEndWatch.h
     SweepOutput.h SweepOutput.cpp
     CalibrateRun.h CalibrateRun.cpp

@@ -70,6 +70,10 @@ constexpr OptionRow kOptions[] = {
      "Decide every frame again for each value of a decision parameter: threshold=FROM:TO:STEP, rate=FROM:TO:STEP, "
      "method=A,B,... or invalid=A,B (repeatable: every combination). Writes a CSV per setting and frame, a summary "
      "CSV and a PNG plot next to --report (default sweep.csv)."},
+    {"evaluate", "COURSE",
+     "Run a simulated course once per method (mean, threshold, multi) in closed loop, without a window, with the "
+     "given matcher and settings: a file (COURSE.json) or a bundled name (repeatable). Writes one row per course and "
+     "method into --report (CSV or JSON lines; default: CSV on standard output) and a PNG of the paths beside it."},
     {"calibrate", "DIR",
      "Calibrate the stereo camera from the chessboard pairs in DIR (the layouts of dir:PATH) and write --output."},
     {"board", "COLSxROWS", "With --calibrate: the chessboard's inner corners, COLSxROWS (9x6)."},
@@ -264,7 +268,7 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     // Every option but --sweep names one thing: given twice, which one was meant is a guess.
     for (const OptionRow &row : kOptions) {
         const QString name = qs(row.name);
-        if (row.name == "sweep" || row.valueName.empty())
+        if (row.name == "sweep" || row.name == "evaluate" || row.valueName.empty())
             continue;
         if (const qsizetype count = m_parser.values(name).size(); count > 1)
             return usage(QStringLiteral("--%1 is given %2 times; give it once").arg(name).arg(count));
@@ -394,6 +398,18 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     }
     if (!o.sweeps.empty() && screenshot)
         return usage(QStringLiteral("--sweep runs without a window; it cannot be combined with --screenshot"));
+    if (given("evaluate")) {
+        for (const char *other : {"source", "left", "disparity", "screenshot", "sweep", "udp", "record", "headless"}) {
+            if (given(other))
+                return usage(QStringLiteral("--evaluate runs its courses as sources, without a window; it cannot be "
+                                            "combined with --%1")
+                                 .arg(QLatin1String(other)));
+        }
+        o.evaluateCourses = m_parser.values(QStringLiteral("evaluate"));
+        o.mode = RunOptions::Mode::Evaluate;
+        o.logRules = text("log-rules");
+        return Outcome::Run;
+    }
     o.mode = headless || !o.sweeps.empty() ? RunOptions::Mode::Headless
              : screenshot                  ? RunOptions::Mode::Screenshot
                                            : RunOptions::Mode::Gui;

@@ -17,7 +17,7 @@ namespace stereoavoid {
 
 // What the command line asks for.
 struct RunOptions {
-    enum class Mode { Gui, Headless, Screenshot, Calibrate, ListCameras };
+    enum class Mode { Gui, Headless, Screenshot, Calibrate, ListCameras, Evaluate };
     Mode mode = Mode::Gui;
     Settings settings; // settings.camera: the profile's camera settings, then --exposure, --gain, ...
     std::vector<std::string> givenParameters; // table keys set on the command line
@@ -42,6 +42,7 @@ struct RunOptions {
     std::optional<long long> holdMs;
     std::optional<long long> staleMs;
     std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
+    QStringList evaluateCourses;   // --evaluate COURSE, repeatable
     QString saveDisparity;
     QString saveRectifiedDir;
     QString logRules;

@@ -2,6 +2,7 @@
 
 #include "app/FrameOutputs.h"
 #include "core/capture/SourceFactory.h"
+#include "core/pipeline/FrameSources.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/settings/ParameterTable.h"
 #include "core/settings/SettingsCheck.h"
@@ -22,7 +23,7 @@ std::expected<void, StartFailure> checkForWindow(const RunOptions &options)
     if (options.disparityFile)
         return std::unexpected(StartFailure{ExitBadUsage, "--disparity decides on a single map: use it with --headless"});
     if (options.sourceSpec) {
-        if (auto checked = checkSourceSpec(options.sourceSpec->toStdString()); !checked)
+        if (auto checked = checkFrameSourceSpec(options.sourceSpec->toStdString()); !checked)
             return std::unexpected(StartFailure{ExitBadUsage, checked.error().message});
     }
     return {};

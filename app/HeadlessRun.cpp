@@ -10,6 +10,7 @@
 #include "core/io/FrameReport.h"
 #include "core/settings/ParameterTable.h"
 #include "core/settings/SettingsCheck.h"
+#include "core/pipeline/FrameSources.h"
 #include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
 #include "core/teleop/SuggestionLink.h"
@@ -128,9 +129,12 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     sourceOptions.swapLeftRight = options.swapLeftRight;
     sourceOptions.calibrationFolder = options.recordDir.toStdString();
     sourceOptions.camera = options.settings.camera; // a pair has none: refused by the command line
+    const std::string spec = options.sourceSpec.value_or(QStringLiteral("sample")).toStdString();
+    if (isSimSpec(spec) && sourceOptions.framesPerSecond < 0.0)
+        sourceOptions.framesPerSecond = 0.0; // offline: simulated time needs no waiting
     auto opened = options.hasPair()
         ? openPairSource(options.leftFile->toStdString(), options.rightFile->toStdString(), sourceOptions)
-        : openSource(options.sourceSpec.value_or(QStringLiteral("sample")).toStdString(), sourceOptions);
+        : openFrameSource(spec, sourceOptions);
     if (!opened)
         return fail(Failure{opened.error().kind == SourceError::Kind::BadSpec ? int(ExitBadUsage) : int(ExitBadInput),
                             QString::fromStdString(opened.error().message)});

@@ -1,11 +1,13 @@
 #include "app/CommandLine.h"
 #include "app/ExitCode.h"
+#include "app/EvaluateRun.h"
 #include "app/GuiStart.h"
 #include "app/HeadlessRun.h"
 #include "app/ScreenshotRun.h"
 #include "core/base/Version.h"
 #include "core/capture/CameraList.h"
 #include "core/pipeline/Pipeline.h"
+#include "ui/CourseView.h"
 #include "ui/MainWindow.h"
 #include "ui/SweepPlot.h"
 #include "ui/UiSettings.h"
@@ -23,6 +25,25 @@
 using namespace stereoavoid;
 
 namespace {
+
+// An evaluation's picture of one course: each method's path in its colour, collisions marked.
+bool drawEvaluatedCourse(const Course &course, const std::vector<CourseRun> &runs, const QString &path)
+{
+    CourseScene scene;
+    scene.course = course;
+    scene.caption = QStringLiteral("%1: the path of each method (red crosses: collisions)")
+                        .arg(QString::fromStdString(course.name));
+    for (const CourseRun &run : runs) {
+        const SimRunResults &r = run.results;
+        const QString label = QStringLiteral("%1: %2, %3 s, %4 collision(s)")
+                                  .arg(QString::fromLatin1(toString(run.method).data()),
+                                       r.reached ? QStringLiteral("reached the goal") : QStringLiteral("not reached"),
+                                       QString::number(r.timeS, 'f', 1))
+                                  .arg(r.collisions);
+        scene.tracks.push_back({label, methodColor(run.method), run.path, run.collisionPoses});
+    }
+    return renderCourseMap(scene).save(path);
+}
 
 void setApplicationInfo()
 {
@@ -112,6 +133,14 @@ int main(int argc, char **argv)
         const QCoreApplication app(argc, argv);
         setApplicationInfo();
         return runCalibration(options.calibrate, out, err);
+    }
+    // An evaluation draws its courses, which needs fonts but never a display.
+    if (options.mode == RunOptions::Mode::Evaluate) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        const QGuiApplication app(argc, argv);
+        setApplicationInfo();
+        return runEvaluation(options, out, err, &drawEvaluatedCourse);
     }
     // A sweep draws its plot, which needs fonts but never a display.
     if (!options.sweeps.empty()) {

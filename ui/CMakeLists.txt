@@ -30,6 +30,8 @@ add_library(stereoavoid_ui STATIC
     CalibrationPictures.h CalibrationPictures.cpp
     TeleopPanel.h TeleopPanel.cpp
     TeleopView.h TeleopView.cpp
+    CourseView.h CourseView.cpp
+    CoursePanel.h CoursePanel.cpp
 )
 add_library(StereoAvoid::Ui ALIAS stereoavoid_ui)
 target_link_libraries(stereoavoid_ui

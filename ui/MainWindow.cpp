@@ -5,6 +5,7 @@
 #include "core/settings/SettingsJson.h"
 #include "core/decision/WindowHistogram.h"
 #include "core/capture/SourceFactory.h"
+#include "core/pipeline/FrameSources.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/ColorBar.h"
 #include "ui/DisparityColorizer.h"
@@ -18,7 +19,9 @@
 #include "ui/SuggestionTimeline.h"
 #include "ui/SuggestionWidget.h"
 #include "ui/TeleopPanel.h"
+#include "core/sim/SimSource.h"
 #include "ui/CameraPanel.h"
+#include "ui/CoursePanel.h"
 #include "ui/TeleopView.h"
 #include "ui/ViewPair.h"
 #include "ui/WindowOverlayView.h"
@@ -88,6 +91,8 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     connect(&m_link, &SuggestionLink::stateChanged, this, [this](const TeleopState &state) {
         m_suggestion->setTeleopState(state);
         m_stopButton->setLatched(state.operatorStop);
+        m_pipeline.setOperatorStop(state.operatorStop); // a simulated robot stops too
+        m_pipeline.setDriveHold(m_link.options().hold);
         if (m_teleopView)
             m_teleopView->setTeleopState(state);
     });
@@ -237,6 +242,9 @@ void MainWindow::buildDocks()
     tabifyDockWidget(tuningDock, histogramDock);
     tabifyDockWidget(histogramDock, teleopDock);
     tabifyDockWidget(teleopDock, cameraDock);
+    m_coursePanel = new CoursePanel(this);
+    m_courseDock = dock(tr("Course"), QStringLiteral("courseDock"), m_coursePanel, this);
+    tabifyDockWidget(cameraDock, m_courseDock);
     sourceDock->raise();
     // As narrow as they go without clipping (each stops at its minimum): the images get the rest.
     resizeDocks({sourceDock, suggestionDock}, {300, 300}, Qt::Horizontal);
@@ -397,8 +405,14 @@ bool MainWindow::openSource(const SourceChoice &choice)
     // The pipeline keeps the source until the next setSource(): the panel lets go of the old one first.
     CameraControls *controls = source->cameraControls();
     m_cameraPanel->setControls(nullptr, QString());
+    auto *sim = dynamic_cast<SimSource *>(source.get());
+    m_coursePanel->setSource(nullptr);
+    m_pipeline.setDriveHold(m_link.options().hold);
     m_pipeline.setSource(std::move(source));
     m_cameraPanel->setControls(controls, description);
+    m_coursePanel->setSource(sim);
+    if (sim)
+        m_courseDock->raise();
     if (!m_pipeline.isRunning())
         m_pipeline.start();
     m_sourcePanel->setCurrentSource(description);
@@ -420,7 +434,7 @@ std::expected<std::unique_ptr<FrameSource>, QString> MainWindow::openInBackgroun
     }
     SourceOpening::Open open = m_sourceFactory ? std::bind(m_sourceFactory, choice, options) : SourceOpening::Open([choice, options] {
         return choice.spec.isEmpty() ? openPairSource(choice.left.toStdString(), choice.right.toStdString(), options)
-                                     : stereoavoid::openSource(choice.spec.toStdString(), options);
+                                     : openFrameSource(choice.spec.toStdString(), options);
     });
     std::optional<SourceOpening::Opened> outcome;
     QEventLoop wait; // the window goes on meanwhile: a camera takes seconds to open
@@ -507,6 +521,7 @@ void MainWindow::render()
                                                             : QImage());
     m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
     m_windowStats->setReport(report);
+    m_coursePanel->refresh();
     const QStringList warnings = [&] {
         QStringList list;
         for (const std::string &w : report.warnings)

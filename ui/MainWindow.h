@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 
+class QDockWidget;
 class QEventLoop;
 class QLabel;
 
@@ -20,6 +21,7 @@ namespace stereoavoid {
 
 class CalibrationWizard;
 class ColorBar;
+class CoursePanel;
 class DisparityHistogram;
 class FieldKeyFilter;
 class ParameterPanel;
@@ -143,6 +145,8 @@ private:
     SourcePanel *m_sourcePanel = nullptr;
     TeleopPanel *m_teleopPanel = nullptr;
     CameraPanel *m_cameraPanel = nullptr; // the playing source's controls, or why there are none
+    CoursePanel *m_coursePanel = nullptr; // the simulated course, when one plays
+    QDockWidget *m_courseDock = nullptr;
     TeleopView *m_teleopView = nullptr;
     std::unique_ptr<StatusReadouts> m_readouts;
     QAction *m_tintAction = nullptr;

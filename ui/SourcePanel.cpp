@@ -1,5 +1,6 @@
 #include "ui/SourcePanel.h"
 
+#include "core/sim/BundledCourses.h"
 #include "ui/FileDialogs.h"
 
 #include <QCheckBox>
@@ -20,7 +21,7 @@ namespace stereoavoid {
 
 namespace {
 
-enum Kind { Sample, Camera, UsbCamera, Pair, Folder, Video, Recording };
+enum Kind { Sample, Camera, UsbCamera, Pair, Folder, Video, Recording, Simulation };
 
 const char *const kImages = "Images (*.png *.jpg *.jpeg *.pgm *.ppm *.bmp *.tif *.tiff)";
 
@@ -42,6 +43,7 @@ SourcePanel::SourcePanel(QWidget *parent)
     m_kind->addItem(tr("Folder of pairs"), Folder);
     m_kind->addItem(tr("Side-by-side video"), Video);
     m_kind->addItem(tr("Recording"), Recording);
+    m_kind->addItem(tr("Simulated course (closed loop)"), Simulation);
     form->addRow(tr("Source"), m_kind);
 
     m_cameras = new QComboBox(this);
@@ -129,7 +131,10 @@ SourcePanel::SourcePanel(QWidget *parent)
     connect(m_browse, &QPushButton::clicked, this, [this] {
         const int kind = m_kind->currentData().toInt();
         const bool folder = kind == Folder || kind == Recording;
-        browse(m_path, folder, kind == Video ? tr("Videos (*.avi *.mp4 *.mkv *.mov)") : tr(kImages));
+        const QString filter = kind == Video        ? tr("Videos (*.avi *.mp4 *.mkv *.mov)")
+                               : kind == Simulation ? tr("Courses (*.json)")
+                                                    : tr(kImages);
+        browse(m_path, folder, filter);
     });
     connect(m_browseRight, &QPushButton::clicked, this, [this] { browse(m_right, false, tr(kImages)); });
     connect(m_open, &QPushButton::clicked, this, [this] {
@@ -154,7 +159,7 @@ void SourcePanel::updateFields()
     const int kind = m_kind->currentData().toInt();
     const bool hasPath = kind != Sample;
     m_path->setEnabled(hasPath);
-    m_browse->setEnabled(kind == Pair || kind == Folder || kind == Video || kind == Recording);
+    m_browse->setEnabled(kind == Pair || kind == Folder || kind == Video || kind == Recording || kind == Simulation);
     m_right->setEnabled(kind == Pair);
     m_browseRight->setEnabled(kind == Pair);
     m_loop->setEnabled(kind == Folder || kind == Video || kind == Recording || kind == Pair);
@@ -171,6 +176,10 @@ void SourcePanel::updateFields()
     case Folder: m_path->setPlaceholderText(tr("folder with NAME_left/NAME_right, leftNN/rightNN, left/ right/")); break;
     case Video: m_path->setPlaceholderText(tr("side-by-side video file")); break;
     case Recording: m_path->setPlaceholderText(tr("folder of a recorded session")); break;
+    case Simulation:
+        m_path->setPlaceholderText(tr("bundled: %1; or a course file (.json)")
+                                       .arg(QString::fromStdString(bundledCourseList())));
+        break;
     default: m_path->setPlaceholderText(QString()); break;
     }
 }
@@ -255,6 +264,7 @@ SourceChoice SourcePanel::choice() const
     case Folder: c.spec = QStringLiteral("dir:") + path; break;
     case Video: c.spec = QStringLiteral("video:") + path; break;
     case Recording: c.spec = QStringLiteral("replay:") + path; break;
+    case Simulation: c.spec = QStringLiteral("sim:") + (path.isEmpty() ? QStringLiteral("corridor") : path); break;
     }
     return c;
 }
@@ -284,6 +294,9 @@ void SourcePanel::showChoice(const SourceChoice &c)
         path = rest;
     } else if (scheme == QLatin1String("replay")) {
         kind = Recording;
+        path = rest;
+    } else if (scheme == QLatin1String("sim")) {
+        kind = Simulation;
         path = rest;
     }
     m_kind->setCurrentIndex(m_kind->findData(kind));

@@ -28,10 +28,13 @@ std::expected<void, std::string> writeCalibration(const StereoCalibration &calib
         // rectified); readCalibration recognises that text whatever the file is named.
         return writeWholeFile(path, calibration.warp->fileText());
     }
+    std::string text;
     try {
+        // Into memory, then written whole and renamed into place: a reader (another run of the
+        // same course, in parallel) never sees half a file.
         const bool xml = fsys::path(path).extension() == ".xml";
-        cv::FileStorage storage(path, cv::FileStorage::WRITE | (xml ? cv::FileStorage::FORMAT_XML
-                                                                    : cv::FileStorage::FORMAT_YAML));
+        cv::FileStorage storage(path, cv::FileStorage::WRITE | cv::FileStorage::MEMORY
+                                          | (xml ? cv::FileStorage::FORMAT_XML : cv::FileStorage::FORMAT_YAML));
         if (!storage.isOpened())
             return fail(path, "cannot be written");
         const auto write = [&storage](const char *key, const auto &matrix) {
@@ -62,13 +65,11 @@ std::expected<void, std::string> writeCalibration(const StereoCalibration &calib
             write("P2", calibration.P2);
             write("Q", calibration.Q);
         }
-        storage.release();
+        text = storage.releaseAndGetString();
     } catch (const cv::Exception &e) {
         return fail(path, "cannot be written (" + e.err + ")");
     }
-    if (!fsys::is_regular_file(path, ec))
-        return fail(path, "cannot be written");
-    return {};
+    return writeWholeFile(path, text);
 }
 
 } // namespace stereoavoid

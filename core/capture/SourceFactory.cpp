@@ -167,7 +167,7 @@ std::expected<void, SourceError> checkSourceSpec(const std::string &spec)
         return {};
     }
     return badSpec("--source: '" + spec + "' is not a source; allowed: sample, dc1394[:GUID], v4l2:N, video:FILE, "
-                                          "dir:PATH or replay:DIR");
+                                          "dir:PATH, replay:DIR or sim:COURSE");
 }
 
 SourceError noCameraControls(const std::string &what, const CameraSettings &camera)

@@ -1,4 +1,6 @@
 // The stereo-avoid program as a user runs it: JSON output, exit codes and messages.
+#include "tests/app/ProgramRun.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -23,36 +25,6 @@ namespace {
 
 const QString kTeddy = QStringLiteral(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png");
 const QString kBumblebee = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
-
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run run(const QStringList &arguments)
-{
-    QProcess process;
-    // Without a runtime folder Qt warns on stderr, which would hide whether ours is one line.
-    static QTemporaryDir runtime;
-    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-    if (!environment.contains(QStringLiteral("XDG_RUNTIME_DIR"))) {
-        QFile::setPermissions(runtime.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
-        environment.insert(QStringLiteral("XDG_RUNTIME_DIR"), runtime.path());
-    }
-    process.setProcessEnvironment(environment);
-    process.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
-    Run r;
-    if (!process.waitForFinished(30000)) {
-        process.kill();
-        process.waitForFinished();
-        return r;
-    }
-    r.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-    r.out = process.readAllStandardOutput();
-    r.err = process.readAllStandardError();
-    return r;
-}
 
 } // namespace
 

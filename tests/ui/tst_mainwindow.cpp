@@ -7,6 +7,8 @@
 #include "ui/CalibrationWizard.h"
 #include "ui/ColorBar.h"
 #include "ui/MainWindow.h"
+#include "ui/CoursePanel.h"
+#include "ui/CourseView.h"
 #include "ui/SourcePanel.h"
 #include "ui/StopButton.h"
 #include "ui/SuggestionWidget.h"
@@ -583,6 +585,46 @@ private slots:
 
     // A camera takes seconds to open (enumeration, Format7, its factory calibration): the window
     // goes on meanwhile, STOP works, and the operator can cancel; a cancelled source never plays.
+    void aSimulatedCourseDrivesTheRobotInTheCourseView()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.resize(1280, 800);
+        window.show();
+        SourceChoice course;
+        course.spec = QStringLiteral("sim:corridor");
+        course.framesPerSecond = 0.0; // as fast as decided on
+        QVERIFY(window.openSource(course));
+        auto *panel = window.findChild<CoursePanel *>();
+        QVERIFY(panel && panel->hasSource());
+        QVERIFY(!panel->visibleRegion().isEmpty()); // its dock came to the front
+        CourseView *view = panel->view();
+        QTRY_VERIFY_WITH_TIMEOUT(view->scene().robot && view->scene().robot->x > 0.1, 20000);
+
+        // The operator's STOP stops the simulated robot too; the release lets it go on.
+        window.stopAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 5000);
+        const long long shown = window.framesShown();
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= shown + 3, 10000);
+        const double stoppedAt = view->scene().robot->x;
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= shown + 6, 10000);
+        QCOMPARE(view->scene().robot->x, stoppedAt);
+        window.releaseAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(view->scene().robot->x > stoppedAt, 10000);
+
+        // Reset: back to the start, the path begun again.
+        panel->findChild<QPushButton *>(QStringLiteral("courseReset"))->click();
+        QCOMPARE(view->scene().robot->x, 0.0);
+        QVERIFY(view->scene().tracks.front().path.size() <= 2);
+
+        // Another kind of source: the course view lets go of it.
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        QVERIFY(window.openSource(sample));
+        QVERIFY(!panel->hasSource());
+        pipeline.stop();
+    }
+
     void theWindowGoesOnWhileASourceOpens()
     {
         std::mutex mutex;
