@@ -1,6 +1,7 @@
 // The course file (SPEC 4c): every bad course is refused with one line that names the file and
 // the field; a good course parses with its defaults; the footprint geometry of each object type.
 #include "core/sim/Course.h"
+#include "tests/sim/CourseObjects.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -13,6 +14,7 @@
 #include <cmath>
 
 using namespace stereoavoid;
+using namespace stereoavoid::test;
 
 namespace {
 
@@ -81,42 +83,6 @@ QByteArray courseWith(const QString &edits)
         root = edited(root, QStringView(e).left(eq), QJsonDocument::fromJson(valueJson).array().at(0));
     }
     return QJsonDocument(root.toObject()).toJson(QJsonDocument::Compact);
-}
-
-CourseObject box(double x, double y, double depth, double width, double yaw)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Box;
-    o.x = x;
-    o.y = y;
-    o.depth = depth;
-    o.width = width;
-    o.height = 1;
-    o.yawDeg = yaw;
-    return o;
-}
-
-CourseObject cylinder(double x, double y, double radius)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Cylinder;
-    o.x = x;
-    o.y = y;
-    o.radius = radius;
-    o.height = 1;
-    return o;
-}
-
-CourseObject wall(double x1, double y1, double x2, double y2)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Wall;
-    o.x1 = x1;
-    o.y1 = y1;
-    o.x2 = x2;
-    o.y2 = y2;
-    o.height = 1;
-    return o;
 }
 
 QString name(SurfaceTexture texture)
@@ -355,18 +321,18 @@ private slots:
         QTest::addColumn<double>("y");
         QTest::addColumn<double>("distance");
         // A box 2 m deep (x) and 1 m wide (y) at the origin.
-        const CourseObject b = box(0, 0, 2, 1, 0);
+        const CourseObject b = box(0, 0, 2, 1, 1, 0);
         QTest::newRow("box: inside") << b << 0.5 << 0.2 << 0.0;
         QTest::newRow("box: on its face (touching)") << b << 1.0 << 0.3 << 0.0;
         QTest::newRow("box: in front of its face") << b << 2.0 << 0.0 << 1.0;
         QTest::newRow("box: beside it") << b << 0.0 << -1.25 << 0.75;
         QTest::newRow("box: off a corner") << b << 4.0 << 4.5 << 5.0;
         // Turned by 90 degrees its depth runs along y.
-        const CourseObject turned = box(1, 1, 2, 1, 90);
+        const CourseObject turned = box(1, 1, 2, 1, 1, 90);
         QTest::newRow("turned box: depth along y") << turned << 1.0 << 2.5 << 0.5;
         QTest::newRow("turned box: width along x") << turned << 1.8 << 1.0 << 0.3;
         QTest::newRow("turned box: inside") << turned << 1.4 << 1.9 << 0.0;
-        const CourseObject b45 = box(0, 0, 2, 2, 45);
+        const CourseObject b45 = box(0, 0, 2, 2, 1, 45);
         QTest::newRow("box at 45 degrees: its corner on the x axis") << b45 << 2.0 << 0.0 << 2.0 - std::sqrt(2.0);
         const CourseObject c = cylinder(1, 1, 0.5);
         QTest::newRow("cylinder: inside") << c << 1.2 << 1.0 << 0.0;
@@ -404,9 +370,9 @@ private slots:
         QTest::newRow("across a wall") << wall(1, -1, 1, 1) << QList<double>{0, 0, 2, 0} << 0.0;
         QTest::newRow("along a wall") << wall(0, 1, 4, 1) << QList<double>{0, 0, 2, 0} << 1.0;
         QTest::newRow("towards a wall's end") << wall(3, 0, 3, 5) << QList<double>{0, 0, 2, 0} << 1.0;
-        QTest::newRow("through a box") << box(1, 0, 0.2, 0.2, 30) << QList<double>{0, 0, 2, 0} << 0.0;
-        QTest::newRow("past a box's corner") << box(1, 1, 1, 1, 0) << QList<double>{0, 0, 2, 0} << 0.5;
-        QTest::newRow("beside a turned box") << box(1, 2, 2, 1, 90) << QList<double>{-1, 0, 3, 0} << 1.0;
+        QTest::newRow("through a box") << box(1, 0, 0.2, 0.2, 1, 30) << QList<double>{0, 0, 2, 0} << 0.0;
+        QTest::newRow("past a box's corner") << box(1, 1, 1, 1, 1, 0) << QList<double>{0, 0, 2, 0} << 0.5;
+        QTest::newRow("beside a turned box") << box(1, 2, 2, 1, 1, 90) << QList<double>{-1, 0, 3, 0} << 1.0;
     }
 
     void sweptDistance()

@@ -4,6 +4,7 @@
 // the course's calibration. Rendered at 320x240 where the size does not matter.
 #include "core/sim/CourseRenderer.h"
 #include "core/stereo/sad/SadBlockMatcher.h"
+#include "tests/sim/CourseObjects.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,6 +16,7 @@
 #include <numbers>
 
 using namespace stereoavoid;
+using namespace stereoavoid::test;
 
 namespace {
 
@@ -39,47 +41,6 @@ Course testCourse(double pitchDeg = 0)
     course.camera = {320, 240, kF, kB, kH, pitchDeg};
     course.seed = 11;
     return course;
-}
-
-CourseObject wall(double x1, double y1, double x2, double y2, double height,
-                  SurfaceTexture texture = SurfaceTexture::Noise)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Wall;
-    o.x1 = x1;
-    o.y1 = y1;
-    o.x2 = x2;
-    o.y2 = y2;
-    o.height = height;
-    o.texture = texture;
-    return o;
-}
-
-CourseObject cylinder(double x, double y, double radius, double height, SurfaceTexture texture = SurfaceTexture::Noise)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Cylinder;
-    o.x = x;
-    o.y = y;
-    o.radius = radius;
-    o.height = height;
-    o.texture = texture;
-    return o;
-}
-
-CourseObject box(double x, double y, double depth, double width, double height, double yaw,
-                 SurfaceTexture texture = SurfaceTexture::Noise)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Box;
-    o.x = x;
-    o.y = y;
-    o.depth = depth;
-    o.width = width;
-    o.height = height;
-    o.yawDeg = yaw;
-    o.texture = texture;
-    return o;
 }
 
 // A wall across the view at `distance` ahead of a robot at `pose`, 2 halfWidth wide.

@@ -1,6 +1,7 @@
 // The simulated robot's motion and collision rules (SPEC 4c), one decision tick at a time. The
 // robot's speed (0.5 m/s) and sizes are binary fractions, so that "touching" is exact.
 #include "core/sim/SimRobot.h"
+#include "tests/sim/CourseObjects.h"
 
 #include <QTest>
 
@@ -8,6 +9,7 @@
 #include <numbers>
 
 using namespace stereoavoid;
+using namespace stereoavoid::test;
 
 namespace {
 
@@ -25,18 +27,6 @@ Course openField(double rateHz = 1.0)
     course.goal = {100, 0, 0.5};
     course.timeLimitS = 1000;
     return course;
-}
-
-CourseObject wall(double x1, double y1, double x2, double y2)
-{
-    CourseObject o;
-    o.type = CourseObject::Type::Wall;
-    o.x1 = x1;
-    o.y1 = y1;
-    o.x2 = x2;
-    o.y2 = y2;
-    o.height = 1;
-    return o;
 }
 
 // A wall across the way at x = 1.25: from x = 1.0 the disc touches it.
