@@ -1,5 +1,6 @@
 #include "app/CommandLine.h"
 
+#include "core/base/QtText.h"
 #include "core/capture/SourceFactory.h"
 #include "core/settings/ParameterTable.h"
 #include "core/settings/ProfileFile.h"
@@ -16,8 +17,6 @@
 namespace stereoavoid {
 
 namespace {
-
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QString valueName(const ParameterSpec &spec)
 {

@@ -1,5 +1,7 @@
 #include "app/EvaluateRun.h"
 
+#include "core/base/QtText.h"
+
 #include "app/ExitCode.h"
 #include "core/io/ReportWriter.h"
 #include "core/sim/BundledCourses.h"
@@ -13,11 +15,6 @@
 namespace stereoavoid {
 
 namespace {
-
-QString qs(std::string_view text)
-{
-    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
 
 QString number(double value, int decimals)
 {

@@ -1,5 +1,6 @@
 #include "ui/CalibrationWizard.h"
 
+#include "core/base/QtText.h"
 #include "core/calibration/CalibrationWriter.h"
 #include "core/io/CalibrationFolder.h"
 #include "ui/CalibrationPictures.h"
@@ -27,8 +28,6 @@ constexpr int kCoverageWidth = 320;
 constexpr int kPreviewWidth = 640;
 constexpr int kPreviewRowStep = 24; // pixels of the rectified images between drawn rows
 constexpr std::chrono::milliseconds kAutoCollectInterval{1500};
-
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 QString figuresText(const CalibrationOutcome &o)
 {

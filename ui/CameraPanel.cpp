@@ -1,5 +1,7 @@
 #include "ui/CameraPanel.h"
 
+#include "core/base/QtText.h"
+
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -18,8 +20,6 @@ namespace {
 // A range in absolute units, or wider than kMaxWholeSteps, is mapped onto this many slider steps.
 constexpr int kSliderSteps = 1000;
 constexpr double kMaxWholeSteps = 1 << 20;
-
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QString label(CameraFeature feature)
 {

@@ -1,5 +1,6 @@
 #include "ui/MainWindow.h"
 
+#include "core/base/QtText.h"
 #include "core/calibration/CalibrationReader.h"
 #include "core/decision/NearestObstacle.h"
 #include "core/settings/SettingsJson.h"
@@ -49,8 +50,6 @@ namespace stereoavoid {
 namespace {
 
 constexpr int kDisplayTickMs = 40; // at most 25 redraws a second, however fast results come
-
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 QImage aboveThresholdMask(const DisparityMap &map, double threshold)
 {

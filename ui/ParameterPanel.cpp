@@ -1,5 +1,6 @@
 #include "ui/ParameterPanel.h"
 
+#include "core/base/QtText.h"
 #include "core/settings/ProfileFile.h"
 #include "core/settings/SettingsCheck.h"
 
@@ -28,8 +29,6 @@
 namespace stereoavoid {
 
 namespace {
-
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QString labelOf(const ParameterSpec &spec)
 {

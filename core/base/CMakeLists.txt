@@ -7,6 +7,7 @@ stereoavoid_add_module(base
         FileWrite.h FileWrite.cpp
         GreyImage.h GreyImage.cpp
         Stopwatch.h
+        QtText.h
         SizeText.h
         Version.h.in
     PUBLIC Qt6::Core opencv_core opencv_imgproc)

@@ -1,5 +1,6 @@
 #include "core/settings/SettingsJson.h"
 
+#include "core/base/QtText.h"
 #include "core/settings/ParameterTable.h"
 
 #include <QJsonArray>
@@ -10,8 +11,6 @@ namespace {
 
 constexpr int kVersion = 1;
 const char *const kFormat = "stereoavoid-settings";
-
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QJsonValue toJsonValue(const ParameterValue &value)
 {
