@@ -346,9 +346,11 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
             QStringLiteral("--source, --left/--right and --disparity are different sources; give exactly one"));
     if (auto camera = cameraOptions(o, m_parser, given("profile") ? text("profile") : QString(), given("calibrate")); !camera)
         return usage(camera.error());
-    if (o.disparityFile && (o.calibrationFile || !o.saveRectifiedDir.isEmpty() || !o.recordDir.isEmpty()))
-        return usage(QStringLiteral("--disparity decides on a given map: --calibration, --save-rectified and --record "
-                                    "need stereo pairs"));
+    if (o.disparityFile && (!o.saveRectifiedDir.isEmpty() || !o.recordDir.isEmpty()))
+        return usage(QStringLiteral("--disparity decides on a given map: --save-rectified and --record need stereo pairs"));
+    if (o.disparityFile && o.calibrationFile && o.settings.decision.ground.mode == GroundMode::Off)
+        return usage(QStringLiteral("--disparity decides on a given map: --calibration is used there only for the "
+                                    "floor of --ground model or fit"));
     if (o.thresholdMetres && o.disparityFile)
         return usage(QStringLiteral("--threshold in metres needs a calibration to become pixels; a map given with "
                                     "--disparity has none"));

@@ -21,8 +21,7 @@ QString number(double value, int decimals)
     return QString::number(value, 'f', decimals);
 }
 
-// Ground handling and the fill of holes are not part of this version: every run has them off.
-constexpr const char *kGround = "off";
+// The fill of holes is not part of this version: every run has it off.
 constexpr const char *kFill = "off";
 
 QJsonObject evaluationJson(const CourseRun &run)
@@ -44,7 +43,7 @@ QJsonObject evaluationJson(const CourseRun &run)
                        {"rate", p.rate},
                        {"min_known", p.minKnown},
                        {"invalid", qs(toString(p.invalid))},
-                       {"ground", kGround},
+                       {"ground", qs(toString(p.ground.mode))},
                        {"fill", kFill},
                        {"frames", static_cast<qint64>(run.frames)}};
 }
@@ -90,7 +89,7 @@ QStringList evaluationRow(const CourseRun &run)
             QString::number(p.rate),
             QString::number(p.minKnown),
             qs(toString(p.invalid)),
-            QString::fromLatin1(kGround),
+            qs(toString(p.ground.mode)),
             QString::fromLatin1(kFill),
             QString::number(run.frames)};
 }

@@ -107,6 +107,8 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
     if (!options.udpTarget.isEmpty() && !window.teleopPanel()->startStreaming(options.udpTarget))
         return std::unexpected(StartFailure{ExitBadUsage, "--udp: " + window.teleopPanel()->lastError().toStdString()});
 
+    if (auto ground = checkGround(window.settings(), window.calibration().has_value(), window.sourceMount()); !ground)
+        return std::unexpected(StartFailure{ExitBadUsage, ground.error()});
     if (options.thresholdMetres) {
         if (!window.calibration())
             return std::unexpected(StartFailure{ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"});

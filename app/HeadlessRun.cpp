@@ -46,7 +46,8 @@ void printReport(const FrameReport &report, QTextStream &out)
 }
 
 std::expected<std::unique_ptr<SweepOutput>, Failure> openSweep(const RunOptions &options,
-                                                               const SweepOutput::PlotWriter &plot)
+                                                               const SweepOutput::PlotWriter &plot, bool calibrated,
+                                                               const std::optional<CameraMount> &sourceMount)
 {
     if (options.sweeps.empty())
         return std::unique_ptr<SweepOutput>();
@@ -57,6 +58,8 @@ std::expected<std::unique_ptr<SweepOutput>, Failure> openSweep(const RunOptions 
         // A sweep over an unreachable T would report every window free for it.
         if (auto reachable = checkReachable(s.settings, 0); !reachable)
             return std::unexpected(Failure{ExitBadUsage, QString::fromStdString("--sweep " + s.label + ": " + reachable.error())});
+        if (auto ground = checkGround(s.settings, calibrated, sourceMount); !ground)
+            return std::unexpected(Failure{ExitBadUsage, QString::fromStdString("--sweep " + s.label + ": " + ground.error())});
     }
     auto output = SweepOutput::open(options.reportFile, std::move(*settings), plot);
     if (!output)
@@ -90,6 +93,15 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
         return fail(*bad);
 
     FrameResult result;
+    // A calibration gives the floor's geometry only: the map is already in disparities.
+    if (options.calibrationFile) {
+        auto calibration = readCalibration(options.calibrationFile->toStdString());
+        if (!calibration)
+            return fail(badInput(calibration.error()));
+        result.floorGeometry = floorGeometryOf(*calibration, {map->width(), map->height()});
+    }
+    if (auto ground = checkGround(options.settings, result.floorGeometry.has_value(), std::nullopt); !ground)
+        return fail(Failure{ExitBadUsage, QString::fromStdString(ground.error())});
     result.disparity = std::move(*map);
     result.report.source = path;
     result = FrameAnalyzer().decideAgain(result, parameters);
@@ -98,7 +110,7 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
         return fail(badInput(outputs.error()));
     if (auto written = outputs->write(result); !written)
         return fail(badInput(written.error()));
-    auto sweep = openSweep(options, plot);
+    auto sweep = openSweep(options, plot, result.floorGeometry.has_value(), std::nullopt);
     if (!sweep)
         return fail(sweep.error());
     if (*sweep) {
@@ -156,6 +168,10 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
                                                          "to become pixels")});
     }
 
+    const std::optional<CameraMount> sourceMount = source->cameraMount();
+    if (auto ground = checkGround(settings, calibration.has_value(), sourceMount); !ground)
+        return fail(Failure{ExitBadUsage, QString::fromStdString(ground.error())});
+
     // The same threaded pipeline as the operator window; over files every frame is reported,
     // from a camera the newest.
     Pipeline pipeline;
@@ -174,7 +190,7 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
     auto outputs = FrameOutputs::open(options, options.frames != 1 && !options.hasPair());
     if (!outputs)
         return fail(badInput(outputs.error()));
-    auto sweep = openSweep(options, plot);
+    auto sweep = openSweep(options, plot, calibration.has_value(), sourceMount);
     if (!sweep)
         return fail(sweep.error());
     // Hysteresis, the watchdog and the stream, as in the operator window.

@@ -14,6 +14,12 @@ namespace {
 
 QString name(Direction d) { return QLatin1String(toString(d).data()); }
 
+// The mount a setting used (fitted or given); empty without one.
+QString mountPart(const GroundOutcome &ground, double CameraMount::*part)
+{
+    return ground.mount ? QString::number((*ground.mount).*part, 'g', 10) : QString();
+}
+
 } // namespace
 
 std::expected<std::unique_ptr<SweepOutput>, std::string> SweepOutput::open(const QString &base,
@@ -31,7 +37,8 @@ std::expected<std::unique_ptr<SweepOutput>, std::string> SweepOutput::open(const
     if (!out->m_rows.open(QIODevice::WriteOnly | QIODevice::Truncate))
         return std::unexpected(out->m_rows.fileName().toStdString() + ": cannot be written ("
                                + out->m_rows.errorString().toStdString() + ")");
-    out->m_rows.write("setting,method,threshold,rate,invalid,min_known,frame,source,decision_mean,"
+    out->m_rows.write("setting,method,threshold,rate,invalid,min_known,ground,camera_height_m,camera_pitch_deg,"
+                      "ground_tolerance,frame,source,decision_mean,"
                       "decision_threshold,decision_multi,decision\n");
     return out;
 }
@@ -50,6 +57,10 @@ std::expected<void, std::string> SweepOutput::add(const FrameResult &frame)
                               QString::number(p.rate, 'g', 10),
                               QLatin1String(toString(p.invalid).data()),
                               QString::number(p.minKnown, 'g', 10),
+                              QLatin1String(toString(p.ground.mode).data()),
+                              mountPart(decided.report.decision.ground, &CameraMount::heightM),
+                              mountPart(decided.report.decision.ground, &CameraMount::pitchDeg),
+                              QString::number(p.ground.tolerancePx, 'g', 10),
                               QString::number(frame.report.frame),
                               csvField(QString::fromStdString(frame.report.source)),
                               name(d.mean),

@@ -405,6 +405,8 @@ bool MainWindow::openSource(const SourceChoice &choice)
     CameraControls *controls = source->cameraControls();
     m_cameraPanel->setControls(nullptr, QString());
     auto *sim = dynamic_cast<SimSource *>(source.get());
+    m_sourceMount = source->cameraMount();
+    m_parameters->setSourceMount(m_sourceMount);
     m_coursePanel->setSource(nullptr);
     m_pipeline.setDriveHold(m_link.options().hold);
     m_pipeline.setSource(std::move(source));

@@ -71,6 +71,8 @@ public:
 
     Settings settings() const;
     const std::optional<StereoCalibration> &calibration() const { return m_calibration; }
+    // The camera's mount as the current source knows it (a simulated course); empty for the others.
+    const std::optional<CameraMount> &sourceMount() const { return m_sourceMount; }
     // Hands complete settings to the pipeline and the panels; a refused value leaves them as they were.
     void applySettings(const Settings &settings);
     SuggestionWidget *suggestionWidget() const { return m_suggestion; }
@@ -128,6 +130,7 @@ private:
     SuggestionLink m_link;
     Settings m_settings;
     std::optional<StereoCalibration> m_calibration;
+    std::optional<CameraMount> m_sourceMount;
     bool m_userCalibration = false;
     QString m_sourceDescription;
 

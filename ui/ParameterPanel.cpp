@@ -24,6 +24,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace stereoavoid {
@@ -313,8 +314,15 @@ QWidget *ParameterPanel::buildEditor(Row &row, QWidget *parent)
         row.slider->setRange(0, static_cast<int>(std::lround((spec.maximum - spec.minimum) / row.sliderStep)));
         row.real = new QDoubleSpinBox(line);
         row.real->setDecimals(decimals);
-        row.real->setRange(spec.minimumExclusive ? spec.minimum + std::pow(10.0, -decimals) : spec.minimum,
-                           spec.maximum);
+        const double lowest = spec.minimumExclusive ? spec.minimum + std::pow(10.0, -decimals) : spec.minimum;
+        if (spec.optional) {
+            // One step below the lowest value stands for "not given" (Qt's special value).
+            row.unsetValue = spec.minimumExclusive ? spec.minimum : spec.minimum - row.sliderStep;
+            row.real->setRange(row.unsetValue, spec.maximum);
+            row.real->setSpecialValueText(tr("not given"));
+        } else {
+            row.real->setRange(lowest, spec.maximum);
+        }
         row.real->setSingleStep(row.sliderStep);
         row.real->setSuffix(suffix);
         spinBox = row.real;
@@ -383,9 +391,14 @@ void ParameterPanel::connectRow(const Row &row)
     } else if (row.real) {
         QDoubleSpinBox *spin = row.real;
         const double step = row.sliderStep;
-        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, spec](double value) { edit(*spec, value); });
-        connect(row.slider, &QSlider::valueChanged, this, [this, spec, spin, step](int position) {
-            edit(*spec, std::clamp(spec->minimum + position * step, spin->minimum(), spin->maximum()));
+        const double unset = row.unsetValue;
+        // An optional row's lowest position is "not given".
+        const auto valueOf = [spec, unset](double value) {
+            return spec->optional && value <= unset ? std::numeric_limits<double>::quiet_NaN() : value;
+        };
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, spec, valueOf](double value) { edit(*spec, valueOf(value)); });
+        connect(row.slider, &QSlider::valueChanged, this, [this, spec, spin, step, valueOf](int position) {
+            edit(*spec, valueOf(std::clamp(spec->minimum + position * step, spin->minimum(), spin->maximum())));
         });
     }
 }
@@ -457,7 +470,7 @@ void ParameterPanel::showValues()
             row.slider->setValue(
                 gridIndex(row.offset, row.period, row.slider->minimum(), row.slider->maximum(), v));
         } else if (row.real) {
-            const double v = std::get<double>(value);
+            const double v = std::isnan(std::get<double>(value)) ? row.unsetValue : std::get<double>(value);
             row.real->setValue(v);
             row.slider->setValue(static_cast<int>(std::lround((v - row.spec->minimum) / row.sliderStep)));
         }
@@ -486,6 +499,15 @@ void ParameterPanel::accept()
     if (auto reachable = checkReachable(m_shown, m_frameHeight); !reachable) {
         showMessage(QString::fromStdString(reachable.error()), true);
         return;
+    }
+    // Refused only when the ground mode itself changes: a mount typed in while the mode is off
+    // is kept, so that an operator can give the mount first.
+    if (m_shown.decision.ground.mode != m_accepted.decision.ground.mode
+        || m_shown.decision.ground.mount() != m_accepted.decision.ground.mount()) {
+        if (auto ground = checkGround(m_shown, m_calibration.has_value(), m_sourceMount); !ground) {
+            showMessage(QString::fromStdString(ground.error()), true);
+            return;
+        }
     }
     showMessage({}, false);
     m_accepted = m_shown;

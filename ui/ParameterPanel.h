@@ -50,6 +50,8 @@ public:
     // With a calibration, T can also be read and entered as a distance (Z = f B / d).
     void setCalibration(const std::optional<StereoCalibration> &calibration);
     void setProfileDialogs(std::shared_ptr<ProfileDialogs> dialogs);
+    // The mount the source knows (a simulated camera's): with it, the ground modes need no mount given.
+    void setSourceMount(std::optional<CameraMount> mount) { m_sourceMount = mount; }
     // The processed frames' height, so that a band holding no row is refused (0: not known yet).
     void setFrameHeight(int height) { m_frameHeight = height; }
 
@@ -79,6 +81,8 @@ private:
         int period = 1;
         // Real rows: one slider position is this much.
         double sliderStep = 1.0;
+        // Optional real rows: the spin box value that means "not given".
+        double unsetValue = 0.0;
     };
 
     QWidget *buildGroup(std::string_view group, QWidget *parent);
@@ -99,6 +103,7 @@ private:
     Settings m_shown;
     Settings m_accepted;
     std::optional<StereoCalibration> m_calibration;
+    std::optional<CameraMount> m_sourceMount;
     std::shared_ptr<ProfileDialogs> m_dialogs;
     bool m_filling = false;
     int m_frameHeight = 0;

@@ -2,6 +2,7 @@
 
 #include "core/capture/CameraControls.h"
 #include "core/capture/RobotDrive.h"
+#include "core/decision/GroundParameters.h"
 
 #include <opencv2/core.hpp>
 
@@ -12,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace stereoavoid {
@@ -77,6 +79,9 @@ public:
     virtual CameraControls *cameraControls() { return nullptr; }
     // Frames the device delivered that no grab returned (a newer one had come), since construction.
     virtual long long framesSkipped() const { return 0; }
+    // Where the camera sits above the floor, when the source knows it exactly (a simulated course):
+    // the ground step's mount where the operator gave none.
+    virtual std::optional<CameraMount> cameraMount() const { return std::nullopt; }
     // A simulated robot that the suggestions move (closed loop); none for real sources.
     virtual RobotDrive *robotDrive() { return nullptr; }
 

@@ -3,7 +3,10 @@
 stereoavoid_add_module(decision
     SOURCES
         Direction.h Direction.cpp
+        GroundParameters.h GroundParameters.cpp
         DecisionParameters.h DecisionParameters.cpp
+        FloorModel.h FloorModel.cpp
+        GroundFit.h GroundFit.cpp
         WindowStats.h WindowStats.cpp
         Decision.h Decision.cpp
         WindowHistogram.h WindowHistogram.cpp

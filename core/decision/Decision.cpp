@@ -94,9 +94,12 @@ FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parame
     return result;
 }
 
-FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters)
+FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters, GroundOutcome ground)
 {
-    return evaluate(computeWindowStats(map, parameters.threshold, parameters.band), parameters);
+    FrameDecision result =
+        evaluate(computeWindowStats(map, parameters.threshold, parameters.band, ground.floor), parameters);
+    result.ground = std::move(ground);
+    return result;
 }
 
 } // namespace stereoavoid

@@ -29,12 +29,14 @@ Decisions decide(const std::array<WindowSummary, kWindowCount> &windows, double 
 // Statistics, summaries and all three decisions of one map.
 struct FrameDecision {
     FrameStats stats;
+    GroundOutcome ground;
     std::array<WindowSummary, kWindowCount> summaries{};
     Decisions decisions;
     Direction suggestion = Direction::Forward;
 };
 
-FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters);
+// With a ground outcome, its floor is labelled (SPEC 4b) and the outcome is kept in the result.
+FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters, GroundOutcome ground = {});
 FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parameters);
 
 } // namespace stereoavoid

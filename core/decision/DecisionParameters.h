@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/decision/GroundParameters.h"
+
 #include <optional>
 #include <string_view>
 
@@ -31,6 +33,8 @@ struct DecisionParameters {
     // The known-share guard (SPEC 4a): a window whose share of matched pixels is below this is
     // unknown and never an outcome; 0 gives the paper's exact behaviour.
     double minKnown = 0.25;
+    // Floor pixels are not obstacles (SPEC 4b).
+    GroundParameters ground;
 
     bool operator==(const DecisionParameters &) const = default;
 };

@@ -11,6 +11,7 @@ namespace {
 struct RunTotals {
     std::int64_t valid = 0;
     std::int64_t above = 0;
+    std::int64_t floor = 0;
     double sum = 0.0;
 };
 
@@ -25,7 +26,7 @@ float floatThreshold(double t)
     return f;
 }
 
-// One contiguous run of a row. NaN fails both comparisons, so it is neither valid nor above.
+// One contiguous run of a row. NaN fails every comparison, so it is neither valid, above nor floor.
 // The float partial sum covers one run of one row only (a few hundred values) and is
 // then added in double, which keeps the total within about 1e-7 relative.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
@@ -46,6 +47,34 @@ void accumulateRun(const float *values, int count, float threshold, RunTotals &t
     }
     totals.valid += valid;
     totals.above += above;
+    totals.sum += static_cast<double>(sum);
+}
+
+// The same on a row that sees the floor at disparity `floorD`: a pixel within `tolerance` of it
+// is floor, counted as valid with disparity 0.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void accumulateRunWithFloor(const float *values, int count, float threshold, float floorD, float tolerance,
+                            RunTotals &totals)
+{
+    int valid = 0;
+    int above = 0;
+    int floor = 0;
+    float sum = 0.0f;
+#pragma omp simd reduction(+ : valid, above, floor, sum)
+    for (int i = 0; i < count; ++i) {
+        const float v = values[i];
+        const bool known = (v == v);
+        const bool isFloor = std::fabs(v - floorD) <= tolerance;
+        valid += known ? 1 : 0;
+        floor += isFloor ? 1 : 0;
+        above += (v > threshold && !isFloor) ? 1 : 0;
+        sum += (known && !isFloor) ? v : 0.0f;
+    }
+    totals.valid += valid;
+    totals.above += above;
+    totals.floor += floor;
     totals.sum += static_cast<double>(sum);
 }
 
@@ -83,7 +112,7 @@ std::array<WindowStats, kWindowCount> windowColumns(int width)
     return windows;
 }
 
-FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band)
+FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band, const FloorProfile &floor)
 {
     FrameStats stats;
     stats.width = map.width();
@@ -97,11 +126,17 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
     std::array<RunTotals, kWindowCount> totals{};
     for (int y = stats.rows.top; y < stats.rows.bottom; ++y) {
         const float *row = map.pixels.ptr<float>(y);
+        const bool seesFloor = y < int(floor.disparity.size()) && floor.disparity[std::size_t(y)] > 0.0f;
         for (int k = 0; k < kWindowCount; ++k) {
             // Blind columns are invalid whatever the map holds there: nothing was searched.
             const int begin = std::max(stats.windows[k].x, stats.blindColumns);
             const int end = stats.windows[k].x + stats.windows[k].width;
-            if (begin < end)
+            if (begin >= end)
+                continue;
+            if (seesFloor)
+                accumulateRunWithFloor(row + begin, end - begin, t, floor.disparity[std::size_t(y)], floor.tolerance,
+                                       totals[k]);
+            else
                 accumulateRun(row + begin, end - begin, t, totals[k]);
         }
     }
@@ -112,6 +147,7 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
         w.pixels = rows * w.width;
         w.valid = totals[k].valid;
         w.above = totals[k].above;
+        w.floor = totals[k].floor;
         w.sum = totals[k].sum;
         const int blindEnd = std::clamp(map.blindColumns, w.x, w.x + w.width);
         w.blind = rows * (blindEnd - w.x);
@@ -121,7 +157,8 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
 
 double knownShare(const WindowStats &w)
 {
-    return w.pixels > 0 ? static_cast<double>(w.valid) / static_cast<double>(w.pixels) : 1.0;
+    const std::int64_t seen = w.pixels - w.floor;
+    return seen > 0 ? static_cast<double>(w.valid - w.floor) / static_cast<double>(seen) : 1.0;
 }
 
 WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDisparity, double minKnown)

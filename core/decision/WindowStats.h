@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/decision/DecisionParameters.h"
+#include "core/decision/FloorModel.h"
 #include "core/disparity/DisparityMap.h"
 
 #include <array>
@@ -31,9 +32,10 @@ struct WindowStats {
     int width = 0; // number of columns
     std::int64_t pixels = 0; // N
     std::int64_t valid = 0;  // V
-    std::int64_t above = 0;  // A: valid pixels with D > T
+    std::int64_t above = 0;  // A: valid pixels with D > T (floor pixels never are)
+    std::int64_t floor = 0;  // F: valid pixels that are floor (SPEC 4b); they count as disparity 0
     std::int64_t blind = 0;  // pixels in columns where the matcher searched nothing
-    double sum = 0.0;        // S: sum of valid disparities
+    double sum = 0.0;        // S: sum of valid disparities, floor pixels as 0
 };
 
 struct FrameStats {
@@ -48,8 +50,9 @@ struct FrameStats {
 // Columns [floor(k W / 3), floor((k + 1) W / 3)) of window k.
 std::array<WindowStats, kWindowCount> windowColumns(int width);
 
-// One pass over the band of the map.
-FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band);
+// One pass over the band of the map; with a floor profile, floor pixels count as disparity 0.
+FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band,
+                              const FloorProfile &floor = {});
 
 // What the decision methods read of a window once the invalid policy is applied.
 struct WindowSummary {
@@ -60,7 +63,8 @@ struct WindowSummary {
     bool unknown = false;    // q below min-known: never an outcome
 };
 
-// q = V / N (SPEC 4a; floor pixels will leave both terms); 1 for a window without pixels.
+// q = (V - F) / (N - F) (SPEC 4a: floor pixels leave both terms, so a textured floor never makes a
+// textureless wall above it look known); 1 for a window without pixels or all floor.
 double knownShare(const WindowStats &stats);
 
 // Section 3's mean, fraction and A, and section 4a's known share; minKnown 0 marks nothing unknown.

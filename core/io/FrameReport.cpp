@@ -33,6 +33,7 @@ QJsonObject toJson(const FrameReport &report)
             {"above", static_cast<qint64>(s.above)},
             {"fraction", s.fraction},
             {"blind", static_cast<qint64>(w.blind)},
+            {"floor", static_cast<qint64>(w.floor)},
             {"known", s.known},
             {"unknown", s.unknown},
         };
@@ -71,6 +72,15 @@ QJsonObject toJson(const FrameReport &report)
         {"warnings", warnings},
         {"blind_columns", stats.blindColumns},
     };
+    const GroundOutcome &g = report.decision.ground;
+    QJsonObject ground{{"mode", text(toString(g.mode))},
+                       {"height_m", g.mount ? QJsonValue(g.mount->heightM) : QJsonValue()},
+                       {"pitch_deg", g.mount ? QJsonValue(g.mount->pitchDeg) : QJsonValue()},
+                       {"fitted", g.fitted},
+                       {"tolerance_px", p.ground.tolerancePx}};
+    if (!g.unavailable.empty())
+        ground.insert("unavailable", text(g.unavailable));
+    object.insert("ground", ground);
     if (report.calibration) {
         const StereoCalibration &c = *report.calibration;
         object.insert("calibration", QJsonObject{{"focal_px", c.focalLength()},

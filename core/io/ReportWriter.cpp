@@ -45,11 +45,12 @@ std::expected<std::unique_ptr<ReportWriter>, std::string> ReportWriter::open(con
 QStringList ReportWriter::csvHeader()
 {
     QStringList h{"frame", "source", "width", "height", "method", "threshold", "rate", "invalid", "min_known",
-                  "band_top", "band_bottom", "blind_columns"};
+                  "band_top", "band_bottom", "blind_columns", "ground", "ground_height_m", "ground_pitch_deg",
+                  "ground_fitted"};
     for (int k = 0; k < kWindowCount; ++k) {
         const QString w = QLatin1String(windowName(k).data());
-        for (const char *field : {"x", "width", "pixels", "valid", "sum", "mean", "above", "fraction", "blind", "known",
-                                  "unknown"})
+        for (const char *field : {"x", "width", "pixels", "valid", "sum", "mean", "above", "fraction", "blind", "floor",
+                                  "known", "unknown"})
             h << w + QLatin1Char('_') + QLatin1String(field);
     }
     h << "decision_mean" << "decision_threshold" << "decision_multi" << "decision";
@@ -74,12 +75,15 @@ QStringList ReportWriter::csvRow(const FrameReport &report)
                   QString::number(s.rows.top),
                   QString::number(s.rows.bottom),
                   QString::number(s.blindColumns)};
+    const GroundOutcome &g = report.decision.ground;
+    r << QLatin1String(toString(g.mode).data()) << (g.mount ? number(g.mount->heightM) : QString())
+      << (g.mount ? number(g.mount->pitchDeg) : QString()) << QLatin1String(g.fitted ? "true" : "false");
     for (int k = 0; k < kWindowCount; ++k) {
         const WindowStats &w = s.windows[static_cast<std::size_t>(k)];
         const WindowSummary &m = report.decision.summaries[static_cast<std::size_t>(k)];
         r << QString::number(w.x) << QString::number(w.width) << QString::number(w.pixels) << QString::number(w.valid)
           << number(w.sum) << number(m.mean) << QString::number(m.above) << number(m.fraction) << QString::number(w.blind)
-          << number(m.known) << QLatin1String(m.unknown ? "true" : "false");
+          << QString::number(w.floor) << number(m.known) << QLatin1String(m.unknown ? "true" : "false");
     }
     const Decisions &d = report.decision.decisions;
     r << QLatin1String(toString(d.mean).data()) << QLatin1String(toString(d.threshold).data())

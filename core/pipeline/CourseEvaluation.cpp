@@ -36,6 +36,7 @@ std::expected<CourseRun, std::string> runCourse(const Course &course, const Eval
     if (auto applied = analyzer.setSettings(settings); !applied)
         return std::unexpected(course.source + ": " + applied.error());
     analyzer.setCalibration(std::move(*calibration));
+    analyzer.setSourceMount(source.cameraMount());
 
     CourseRun run;
     run.course = course.name;

@@ -36,7 +36,23 @@ DisparityMap groundTruthAt(const FrameTruth &truth, const DisparityMap &processe
     return map;
 }
 
+std::string groundNeeds(GroundMode mode, std::string_view what)
+{
+    return "--ground " + std::string(toString(mode)) + " needs " + std::string(what)
+        + "; the floor counts as obstacles meanwhile";
+}
+
 } // namespace
+
+FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed)
+{
+    const double scale = calibration.imageSize.height > 0 && processed.height > 0
+        ? double(processed.height) / calibration.imageSize.height
+        : 1.0;
+    // Pixel centres sit at whole coordinates, so a row scales about -0.5.
+    return FloorGeometry{calibration.focalLength() * scale, calibration.baseline(),
+                         (calibration.principalPoint().y() + 0.5) * scale - 0.5};
+}
 
 std::expected<void, std::string> FrameAnalyzer::setSettings(const Settings &settings)
 {
@@ -68,14 +84,68 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     result.report.source = pair.origin;
     result.report.calibration = m_processor.calibration();
     result.report.timingsMs = {{"rectify", frame->rectifyMs}, {"match", frame->matchMs}};
+    if (const auto &calibration = m_processor.calibration())
+        result.floorGeometry = floorGeometryOf(*calibration, {result.disparity.width(), result.disparity.height()});
     if (pair.truth) {
         result.groundTruth = groundTruthAt(*pair.truth, result.disparity);
         result.report.simulation = SimulationReport{pair.truth->x, pair.truth->y, pair.truth->headingDeg,
                                                     pair.truth->collisions, {}};
     }
-    result = decideAgain(result, m_settings.decisionParameters());
+    const DecisionParameters parameters = m_settings.decisionParameters();
+    const GroundParameters &ground = parameters.ground;
+    const std::optional<CameraMount> given = resolveMount(ground, m_sourceMount);
+    if (ground.mode == GroundMode::Fit && given && result.floorGeometry) {
+        // The fit of this frame, smoothed with the frames before; decideAgain keeps it.
+        const auto start = std::chrono::steady_clock::now();
+        if (m_trackedMount != given) {
+            m_groundTracker.reset();
+            m_trackedMount = given;
+        }
+        const GroundFit fit = fitGround(result.disparity, *result.floorGeometry,
+                                        m_groundTracker.estimate().value_or(*given), *given, ground.tolerancePx);
+        result.report.decision.ground.mode = GroundMode::Fit;
+        result.report.decision.ground.mount = m_groundTracker.update(fit, *given);
+        result.report.decision.ground.fitted = fit.fitted;
+        setTiming(result.report, "ground", millisecondsSince(start));
+    }
+    result = decideAgain(result, parameters);
     result.report.warnings = m_health.update(result.report.decision.stats);
+    if (!result.report.decision.ground.unavailable.empty())
+        result.report.warnings.push_back(result.report.decision.ground.unavailable);
     return result;
+}
+
+GroundOutcome FrameAnalyzer::groundFor(const FrameResult &previous, const DecisionParameters &parameters) const
+{
+    const GroundParameters &p = parameters.ground;
+    GroundOutcome outcome;
+    outcome.mode = p.mode;
+    outcome.mount = resolveMount(p, m_sourceMount);
+    if (p.mode == GroundMode::Off)
+        return outcome;
+    if (!previous.floorGeometry) {
+        outcome.unavailable = groundNeeds(p.mode, "a calibration (--calibration)");
+        return outcome;
+    }
+    if (!outcome.mount) {
+        outcome.unavailable = groundNeeds(p.mode, p.heightM ? "--camera-pitch" : "--camera-height");
+        return outcome;
+    }
+    const FloorGeometry &geometry = *previous.floorGeometry;
+    if (p.mode == GroundMode::Fit) {
+        const GroundOutcome &before = previous.report.decision.ground;
+        if (before.mode == GroundMode::Fit && before.mount && before.unavailable.empty()) {
+            outcome.mount = before.mount; // this frame's fit, smoothed (analyze)
+            outcome.fitted = before.fitted;
+        } else {
+            // Switched to fit on a frame analysed without it: this frame's fit alone.
+            const GroundFit fit = fitGround(previous.disparity, geometry, *outcome.mount, *outcome.mount, p.tolerancePx);
+            outcome.mount = fit.mount;
+            outcome.fitted = fit.fitted;
+        }
+    }
+    outcome.floor = floorProfile(geometry, *outcome.mount, previous.disparity.height(), p.tolerancePx);
+    return outcome;
 }
 
 FrameResult FrameAnalyzer::decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const
@@ -83,9 +153,10 @@ FrameResult FrameAnalyzer::decideAgain(const FrameResult &previous, const Decisi
     FrameResult result = previous;
     const auto start = std::chrono::steady_clock::now();
     result.report.parameters = parameters;
-    result.report.decision = evaluate(result.disparity, parameters);
+    result.report.decision = evaluate(result.disparity, parameters, groundFor(previous, parameters));
     if (result.report.simulation && !result.groundTruth.empty())
-        result.report.simulation->groundTruth = evaluate(result.groundTruth, parameters).decisions;
+        result.report.simulation->groundTruth =
+            evaluate(result.groundTruth, parameters, result.report.decision.ground).decisions;
     setTiming(result.report, "decide", millisecondsSince(start));
     return result;
 }

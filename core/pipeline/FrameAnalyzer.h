@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/decision/GroundFit.h"
 #include "core/decision/MapHealth.h"
 #include "core/io/FrameReport.h"
 #include "core/settings/Settings.h"
@@ -21,8 +22,12 @@ struct FrameResult {
     cv::Mat rawRight;
     DisparityMap disparity;
     DisparityMap groundTruth; // a simulated frame's exact map at the processed size; else empty
+    std::optional<FloorGeometry> floorGeometry; // of the calibration at the processed size, when calibrated
     std::int64_t captureTimestampUs = 0;
 };
+
+// The rectified left camera's geometry at a processed size (a downscaled map scales f and cy).
+FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed);
 
 // The processing stage of one frame: rectify, match, statistics, decisions.
 class FrameAnalyzer
@@ -38,13 +43,25 @@ public:
     // The decision step alone, on a result's disparity map: for tuning T, r, method, band and
     // policy without a new frame.
     FrameResult decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const;
-    // Another source: a poor map of the old one says nothing about the new one.
-    void resetHealth() { m_health.reset(); }
+    // Another source: a poor map of the old one, or the floor it saw, says nothing about the new one.
+    void resetHealth()
+    {
+        m_health.reset();
+        m_groundTracker.reset();
+    }
+    // The mount the source knows (a simulated camera's), used where the settings give none.
+    void setSourceMount(std::optional<CameraMount> mount) { m_sourceMount = mount; }
 
 private:
+    // Off, model or fit for one map; `previous` holds the fit of analyze() when there was one.
+    GroundOutcome groundFor(const FrameResult &previous, const DecisionParameters &parameters) const;
+
     Settings m_settings;
     StereoProcessor m_processor;
     MapHealth m_health;
+    std::optional<CameraMount> m_sourceMount;
+    GroundTracker m_groundTracker;
+    std::optional<CameraMount> m_trackedMount; // the given mount the tracker's estimate started from
 };
 
 } // namespace stereoavoid

@@ -289,8 +289,10 @@ void Pipeline::processLoop(std::stop_token stop)
             }
             if (m_calibrationChanged)
                 analyzer.setCalibration(m_calibration);
-            if (m_sourceChanged)
+            if (m_sourceChanged) {
                 analyzer.resetHealth();
+                analyzer.setSourceMount(m_source ? m_source->cameraMount() : std::nullopt);
+            }
             m_sourceChanged = false;
             if (m_decisionChanged && !m_settingsChanged)
                 redecide = m_lastFrame;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 namespace stereoavoid {
@@ -60,6 +61,34 @@ ParameterSpec realRow(std::string_view key, std::string_view label, std::string_
                       double maximum, std::string_view unit, std::string_view help, Field field)
 {
     return numberRow(key, label, group, ParameterKind::Real, minimum, maximum, unit, help, field);
+}
+
+// A number that may be unset, stored as std::optional<double>: NaN stands for unset.
+template <typename Field>
+ParameterSpec optionalRealRow(std::string_view key, std::string_view label, std::string_view group, double minimum,
+                              double maximum, bool minimumExclusive, std::string_view unit, std::string_view help,
+                              Field field)
+{
+    ParameterSpec p;
+    p.key = key;
+    p.label = label;
+    p.group = group;
+    p.kind = ParameterKind::Real;
+    p.minimum = minimum;
+    p.maximum = maximum;
+    p.minimumExclusive = minimumExclusive;
+    p.optional = true;
+    p.unit = unit;
+    p.help = help;
+    p.read = [field](const Settings &s) {
+        const std::optional<double> &value = field(const_cast<Settings &>(s));
+        return ParameterValue(value ? *value : std::numeric_limits<double>::quiet_NaN());
+    };
+    p.write = [field](Settings &s, const ParameterValue &v) {
+        const double value = std::get<double>(v);
+        field(s) = std::isnan(value) ? std::nullopt : std::optional<double>(value);
+    };
+    return p;
 }
 
 // A choice stored as an enum with toString / fromString functions.
@@ -120,6 +149,24 @@ std::vector<ParameterSpec> makeTable()
         p.write = [](Settings &s, const ParameterValue &v) { s.decision.band = std::get<Band>(v); };
         t.push_back(std::move(p));
     }
+
+    // Ground (SPEC 4b).
+    t.push_back(choiceRow("ground", "Ground", "ground", {"off", "model", "fit"},
+                          "off: every pixel counts, floor included (the paper); model: pixels on the floor of the "
+                          "camera's mount (height, pitch) are not obstacles; fit: the floor is fitted to each "
+                          "frame's map, starting from the mount, and smoothed over frames. model and fit need a "
+                          "calibration and the mount (a simulated course gives both)",
+                          [](Settings &s) -> auto & { return s.decision.ground.mode; }, groundModeFromString));
+    t.push_back(optionalRealRow("camera-height", "Camera height", "ground", 0.0, 10.0, true, "m",
+                                "height of the left camera's centre above the floor (no default: a wrong mount "
+                                "could take an obstacle for floor)",
+                                [](Settings &s) -> auto & { return s.decision.ground.heightM; }));
+    t.push_back(optionalRealRow("camera-pitch", "Camera pitch", "ground", -89.0, 89.0, false, "°",
+                                "downward tilt of the camera's optical axis, down positive (no default)",
+                                [](Settings &s) -> auto & { return s.decision.ground.pitchDeg; }));
+    t.push_back(realRow("ground-tolerance", "Floor tolerance", "ground", 0.0, 64.0, "px",
+                        "a matched pixel within this disparity of the floor's on its row is floor",
+                        [](Settings &s) -> auto & { return s.decision.ground.tolerancePx; }));
 
     // Disparity map files.
     {
@@ -285,7 +332,7 @@ std::expected<ParameterValue, std::string> ParameterSpec::parse(std::string_view
 std::string ParameterSpec::format(const ParameterValue &value) const
 {
     if (const auto *real = std::get_if<double>(&value))
-        return number(*real);
+        return optional && std::isnan(*real) ? std::string("not given") : number(*real);
     if (const auto *band = std::get_if<Band>(&value))
         return number(band->top) + "," + number(band->bottom);
     return std::get<std::string>(value);

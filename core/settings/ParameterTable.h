@@ -33,6 +33,9 @@ struct ParameterSpec {
     bool minimumExclusive = false;
     int multipleOf = 1;
     bool odd = false;
+    // A number that may be left unset (the camera's mount): read gives NaN then, and a profile
+    // leaves it out.
+    bool optional = false;
     std::vector<std::string_view> choices;
     std::string_view unit;
     std::string_view help;

@@ -47,4 +47,23 @@ std::expected<void, std::string> checkReachable(const Settings &settings, int pr
     return {};
 }
 
+std::expected<void, std::string> checkGround(const Settings &settings, bool calibrated,
+                                             const std::optional<CameraMount> &sourceMount, const SettingName &name)
+{
+    const GroundParameters &ground = settings.decision.ground;
+    if (ground.mode == GroundMode::Off)
+        return {};
+    const std::string mode = name("ground") + " " + std::string(toString(ground.mode));
+    if (!ground.heightM && !sourceMount)
+        return std::unexpected(mode + " needs the camera's mount: " + name("camera-height")
+                               + " (metres above the floor) is not given");
+    if (!ground.pitchDeg && !sourceMount)
+        return std::unexpected(mode + " needs the camera's mount: " + name("camera-pitch")
+                               + " (degrees, down positive) is not given");
+    if (!calibrated)
+        return std::unexpected(mode + " needs a calibration (--calibration FILE): the floor's disparity depends on "
+                               "the focal length, the baseline and the principal row");
+    return {};
+}
+
 } // namespace stereoavoid

@@ -4,6 +4,7 @@
 
 #include <expected>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -19,5 +20,12 @@ std::string optionName(std::string_view key);
 // only T is checked). The message names the setting, the search range and the largest T allowed.
 std::expected<void, std::string> checkReachable(const Settings &settings, int processedHeight,
                                                 const SettingName &name = optionName);
+
+// Ground handling that cannot work (SPEC 4b): model and fit need a calibration (f, B, cy) and the
+// camera's mount, each part given or known to the source (a simulated camera). The message names
+// the missing option.
+std::expected<void, std::string> checkGround(const Settings &settings, bool calibrated,
+                                             const std::optional<CameraMount> &sourceMount,
+                                             const SettingName &name = optionName);
 
 } // namespace stereoavoid

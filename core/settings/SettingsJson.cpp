@@ -5,6 +5,8 @@
 
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace stereoavoid {
 
 namespace {
@@ -49,8 +51,12 @@ std::expected<std::string, std::string> toText(const ParameterSpec &spec, const 
 QJsonObject settingsToJson(const Settings &settings)
 {
     QJsonObject parameters;
-    for (const ParameterSpec &spec : parameterTable())
-        parameters.insert(qs(spec.key), toJsonValue(spec.read(settings)));
+    for (const ParameterSpec &spec : parameterTable()) {
+        const ParameterValue value = spec.read(settings);
+        if (spec.optional && std::isnan(std::get<double>(value)))
+            continue; // unset: a profile that leaves it out leaves it unset
+        parameters.insert(qs(spec.key), toJsonValue(value));
+    }
     return QJsonObject{{"format", QLatin1String(kFormat)}, {"version", kVersion}, {"parameters", parameters}};
 }
 

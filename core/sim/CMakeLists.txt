@@ -19,4 +19,5 @@ qt_add_resources(stereoavoid_sim "bundled_courses"
         "${PROJECT_SOURCE_DIR}/resources/courses/room.json"
         "${PROJECT_SOURCE_DIR}/resources/courses/dead-end.json"
         "${PROJECT_SOURCE_DIR}/resources/courses/pillar.json"
-        "${PROJECT_SOURCE_DIR}/resources/courses/garden.json")
+        "${PROJECT_SOURCE_DIR}/resources/courses/garden.json"
+        "${PROJECT_SOURCE_DIR}/resources/courses/pitched.json")

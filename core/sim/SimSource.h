@@ -61,6 +61,10 @@ public:
     std::string description() const override { return "sim:" + m_renderer.course().name; }
     std::string calibrationFile() const override { return m_calibrationFile; }
     RobotDrive *robotDrive() override { return this; }
+    std::optional<CameraMount> cameraMount() const override
+    {
+        return CameraMount{course().camera.heightM, course().camera.pitchDeg};
+    }
 
     const Course &course() const { return m_renderer.course(); }
     SimSnapshot snapshot() const;

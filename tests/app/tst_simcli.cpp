@@ -58,7 +58,7 @@ private slots:
     {
         const Run r = run({"--headless", "--source", "sim:hallway"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("sim:hallway") && r.err.contains("corridor, dead-end, garden, pillar, room"), r.err);
+        QVERIFY2(r.err.contains("sim:hallway") && r.err.contains("corridor, dead-end, garden, pillar, pitched, room"), r.err);
     }
 
     void badCoursesExitThreeNamingTheFileAndTheField_data()

@@ -15,3 +15,11 @@ target_compile_definitions(bench_sad PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_S
 
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE StereoAvoid::Sim StereoAvoid::Stereo StereoAvoid::Warnings)
+
+# The floor of SPEC 4b: labelling and fitting it beside the SAD matcher, on simulated courses and
+# on real frames read from the shared data folder.
+add_executable(bench_ground bench_ground.cpp)
+target_link_libraries(bench_ground PRIVATE StereoAvoid::Sim StereoAvoid::Stereo StereoAvoid::Warnings opencv_imgcodecs)
+target_compile_definitions(bench_ground PRIVATE
+    STEREOAVOID_TESTS_DATA="${STEREOAVOID_TESTS_DATA}"
+    STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")

@@ -180,7 +180,7 @@ private slots:
         QTest::addColumn<QString>("says");
         QTest::newRow("a bundled course") << "corridor" << -1 << "";
         QTest::newRow("an unknown name lists the bundled ones")
-            << "hallway" << int(SourceError::Kind::BadSpec) << "bundled: corridor, dead-end, garden, pillar, room";
+            << "hallway" << int(SourceError::Kind::BadSpec) << "bundled: corridor, dead-end, garden, pillar, pitched, room";
         QTest::newRow("no name") << "" << int(SourceError::Kind::BadSpec) << "needs a course";
         QTest::newRow("a .json name is a file") << "hallway.json" << int(SourceError::Kind::Unavailable) << "hallway.json";
         QTest::newRow("a path is a file") << "courses/hallway" << int(SourceError::Kind::Unavailable) << "courses/hallway";
@@ -205,7 +205,7 @@ private slots:
     void everyBundledCourseIsAGoodCourse()
     {
         const std::vector<std::string> names = bundledCourseNames();
-        QCOMPARE(names.size(), std::size_t(5));
+        QCOMPARE(names.size(), std::size_t(6));
         for (const std::string &name : names) {
             auto loaded = loadCourse(name);
             QVERIFY2(loaded, loaded ? name.c_str() : loaded.error().message.c_str());

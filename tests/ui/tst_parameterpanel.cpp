@@ -28,11 +28,12 @@ const char *const kBumblebee = STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml";
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
-// Settings agree when every row of the table reads the same from both.
+// Settings agree when every row of the table reads the same from both (as text: an unset mount
+// reads NaN, which equals nothing).
 bool sameSettings(const Settings &a, const Settings &b)
 {
     for (const ParameterSpec &spec : parameterTable()) {
-        if (spec.read(a) != spec.read(b))
+        if (spec.format(spec.read(a)) != spec.format(spec.read(b)))
             return false;
     }
     return true;
