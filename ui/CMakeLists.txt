@@ -11,6 +11,7 @@ add_library(stereoavoid_ui STATIC
     FileDialogs.h FileDialogs.cpp
     UiSettings.h
     DisparityColorizer.h DisparityColorizer.cpp
+    DecisionMasks.h DecisionMasks.cpp
     WindowOverlayView.h WindowOverlayView.cpp
     MainWindow.h MainWindow.cpp MainWindowMenus.cpp
     SavedWindowState.h SavedWindowState.cpp

@@ -8,6 +8,7 @@
 #include "core/capture/SourceFactory.h"
 #include "core/pipeline/FrameSources.h"
 #include "ui/CalibrationWizard.h"
+#include "ui/DecisionMasks.h"
 #include "ui/ColorBar.h"
 #include "ui/DisparityColorizer.h"
 #include "ui/DisparityHistogram.h"
@@ -50,16 +51,6 @@ namespace stereoavoid {
 namespace {
 
 constexpr int kDisplayTickMs = 40; // at most 25 redraws a second, however fast results come
-
-QImage aboveThresholdMask(const DisparityMap &map, double threshold)
-{
-    cv::Mat1b above;
-    cv::compare(map.pixels, threshold, above, cv::CMP_GT);
-    QImage mask(above.cols, above.rows, QImage::Format_Alpha8);
-    for (int y = 0; y < above.rows; ++y)
-        std::memcpy(mask.scanLine(y), above.ptr(y), static_cast<std::size_t>(above.cols));
-    return mask;
-}
 
 QDockWidget *dock(const QString &title, const QString &name, QWidget *content, QMainWindow *window)
 {
@@ -518,8 +509,12 @@ void MainWindow::render()
     m_views->setImageSize(reference.size());
     m_referenceView->setFrame(reference, report);
     m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
-    m_disparityView->setAboveMask(m_tintAction->isChecked() ? aboveThresholdMask(frame.disparity, report.parameters.threshold)
-                                                            : QImage());
+    const FloorProfile &floor = report.decision.ground.floor;
+    const bool tint = m_tintAction->isChecked();
+    m_disparityView->setAboveMask(tint ? aboveThresholdMask(frame.disparity, report.parameters.threshold, floor) : QImage());
+    const QImage floorMask = tint ? floorMaskImage(frame.disparity, floor) : QImage();
+    m_disparityView->setFloorMask(floorMask);
+    m_referenceView->setFloorMask(floorMask);
     m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
     m_windowStats->setReport(report);
     m_coursePanel->refresh();
@@ -578,7 +573,8 @@ void MainWindow::updateTeleopView(const PipelineResult &result, const QImage &re
 {
     const FrameResult &frame = result.frame;
     m_teleopView->setFrame(reference, frame.report);
-    const auto nearest = nearestObstacleDisparity(frame.disparity, frame.report.decision.stats, CenterWindow);
+    const auto nearest = nearestObstacleDisparity(frame.disparity, frame.report.decision.stats, CenterWindow,
+                                                  frame.report.decision.ground.floor);
     std::optional<double> metres;
     if (nearest && *nearest > 0.0 && m_calibration)
         metres = m_calibration->depthOf(*nearest);

@@ -38,7 +38,7 @@ void MainWindow::buildMenusAndShortcuts()
     m_stackAction->setChecked(isStacked());
     m_stackAction->setObjectName(QStringLiteral("stackAction"));
     connect(m_stackAction, &QAction::triggered, this, [this](bool stacked) { setStacked(stacked); });
-    m_tintAction = view->addAction(tr("&Tint pixels above T"));
+    m_tintAction = view->addAction(tr("&Tint pixels above T and the floor"));
     m_tintAction->setCheckable(true);
     m_tintAction->setChecked(true);
     connect(m_tintAction, &QAction::toggled, this, [this] { m_latest = m_latest ? m_latest : m_shown; render(); });

@@ -63,16 +63,32 @@ void WindowOverlayView::setFrame(const QImage &image, const FrameReport &report)
     update();
 }
 
+namespace {
+
+// One colour where the mask is set, transparent elsewhere.
+QImage tintOf(const QImage &mask, const QColor &colour)
+{
+    if (mask.isNull())
+        return {};
+    QImage tint(mask.size(), QImage::Format_ARGB32_Premultiplied);
+    tint.fill(colour);
+    QPainter p(&tint);
+    p.setCompositionMode(QPainter::CompositionMode_DestinationIn);
+    p.drawImage(0, 0, mask);
+    return tint;
+}
+
+} // namespace
+
 void WindowOverlayView::setAboveMask(const QImage &mask)
 {
-    m_aboveTint = QImage();
-    if (!mask.isNull()) {
-        m_aboveTint = QImage(mask.size(), QImage::Format_ARGB32_Premultiplied);
-        m_aboveTint.fill(QColor(255, 0, 255));
-        QPainter p(&m_aboveTint);
-        p.setCompositionMode(QPainter::CompositionMode_DestinationIn);
-        p.drawImage(0, 0, mask);
-    }
+    m_aboveTint = tintOf(mask, QColor(255, 0, 255));
+    update();
+}
+
+void WindowOverlayView::setFloorMask(const QImage &mask)
+{
+    m_floorTint = tintOf(mask, kFloorTint);
     update();
 }
 
@@ -101,6 +117,12 @@ void WindowOverlayView::paintEvent(QPaintEvent *)
     const QTransform transform = imageToWidget();
     painter.setTransform(transform);
     painter.drawImage(0, 0, m_image);
+    if (!m_floorTint.isNull()) {
+        // Pale and light: the floor is seen through it, and it never looks like an obstacle.
+        painter.setOpacity(0.45);
+        painter.drawImage(0, 0, m_floorTint);
+        painter.setOpacity(1.0);
+    }
     if (!m_aboveTint.isNull()) {
         painter.setOpacity(0.55);
         painter.drawImage(0, 0, m_aboveTint);

@@ -23,6 +23,7 @@ public:
 
     void setFrame(const QImage &image, const FrameReport &report);
     void setAboveMask(const QImage &mask); // Format_Alpha8, image size; empty to hide
+    void setFloorMask(const QImage &mask); // the same, for floor pixels (SPEC 4b): a quiet tint
     void setTitle(const QString &title);
     void setShowStatistics(bool show); // per-window labels: mean, count above T
     // The shared cursor, in image pixels; (-1, -1) hides it.
@@ -55,6 +56,7 @@ private:
     QPoint m_cursor{-1, -1};
     QImage m_image;
     QImage m_aboveTint;
+    QImage m_floorTint;
     std::optional<FrameReport> m_report;
 };
 

@@ -16,7 +16,7 @@ WindowStatsPanel::WindowStatsPanel(QWidget *parent)
     setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed); // the numbers are never squeezed
     auto *grid = new QGridLayout(this);
     grid->setContentsMargins(4, 4, 4, 4);
-    const QStringList rows{tr("Mean"), tr("> T"), tr("Fraction"), tr("Valid")};
+    const QStringList rows{tr("Mean"), tr("> T"), tr("Fraction"), tr("Valid"), tr("Floor")};
     for (int r = 0; r < rows.size(); ++r)
         grid->addWidget(new QLabel(rows[r], this), r + 1, 0);
     for (int k = 0; k < kWindowCount; ++k) {
@@ -28,13 +28,15 @@ WindowStatsPanel::WindowStatsPanel(QWidget *parent)
         c.above = new QLabel(QStringLiteral("-"), this);
         c.fraction = new FractionBar(this);
         c.valid = new QLabel(QStringLiteral("-"), this);
+        c.floor = new QLabel(QStringLiteral("-"), this);
         const QString key = QLatin1String(windowName(k).data());
         c.title->setObjectName(key + QStringLiteral("Title"));
         c.mean->setObjectName(key + QStringLiteral("Mean"));
         c.above->setObjectName(key + QStringLiteral("Above"));
         c.fraction->setObjectName(key + QStringLiteral("Fraction"));
         c.valid->setObjectName(key + QStringLiteral("Valid"));
-        for (QLabel *label : {c.mean, c.above, c.valid})
+        c.floor->setObjectName(key + QStringLiteral("Floor"));
+        for (QLabel *label : {c.mean, c.above, c.valid, c.floor})
             label->setAlignment(Qt::AlignCenter);
         // Room for two lines from the start (a distance under the mean, the blind share under
         // the valid one): the panel's height never jumps, and a window grabbed before its layout
@@ -45,9 +47,27 @@ WindowStatsPanel::WindowStatsPanel(QWidget *parent)
         grid->addWidget(c.above, 2, k + 1);
         grid->addWidget(c.fraction, 3, k + 1);
         grid->addWidget(c.valid, 4, k + 1);
+        grid->addWidget(c.floor, 5, k + 1);
         grid->setColumnStretch(k + 1, 1);
         setTitle(k, std::nullopt, 0.0);
     }
+    m_ground = new QLabel(tr("Ground: off"), this);
+    m_ground->setObjectName(QStringLiteral("groundLine"));
+    grid->addWidget(m_ground, 6, 0, 1, kWindowCount + 1);
+}
+
+QString WindowStatsPanel::groundText(const GroundOutcome &ground)
+{
+    // Short enough for the panel's narrowest width; the reason of "unavailable" is in the tooltip.
+    const QString mode = QLatin1String(toString(ground.mode).data());
+    if (ground.mode == GroundMode::Off)
+        return tr("Ground: off");
+    if (!ground.unavailable.empty() || !ground.mount)
+        return tr("Ground %1: unavailable").arg(mode);
+    const QString mount = tr("%1 m, %2° down").arg(ground.mount->heightM, 0, 'f', 2).arg(ground.mount->pitchDeg, 0, 'f', 1);
+    if (ground.mode == GroundMode::Model)
+        return tr("Ground model: %1").arg(mount);
+    return ground.fitted ? tr("Ground fitted: %1").arg(mount) : tr("Fit failed: %1 given").arg(mount);
 }
 
 void WindowStatsPanel::setTitle(int window, std::optional<WindowSummary> summary, double minKnown)
@@ -103,11 +123,18 @@ void WindowStatsPanel::setReport(const FrameReport &report)
         if (w.blind > 0)
             valid += tr("\n%1 % blind").arg(100.0 * double(w.blind) / pixels, 0, 'f', 0);
         c.valid->setText(valid);
+        c.floor->setText(QStringLiteral("%1 %").arg(100.0 * double(w.floor) / pixels, 0, 'f', 0));
         setTitle(k, s, report.parameters.minKnown);
         // Greyed, not hidden: the numbers still tell why, but no decision method reads them.
-        for (QWidget *cell : std::initializer_list<QWidget *>{c.mean, c.above, c.fraction, c.valid})
+        for (QWidget *cell : std::initializer_list<QWidget *>{c.mean, c.above, c.fraction, c.valid, c.floor})
             cell->setEnabled(!s.unknown);
     }
+    const GroundOutcome &ground = report.decision.ground;
+    m_ground->setText(groundText(ground));
+    m_ground->setToolTip(!ground.unavailable.empty() ? QString::fromStdString(ground.unavailable)
+                         : ground.mode == GroundMode::Off
+                             ? tr("Every pixel counts, floor included (the paper's behaviour).")
+                             : tr("Floor pixels count as disparity 0, never above T, and leave the known share."));
 }
 
 } // namespace stereoavoid

@@ -16,6 +16,9 @@ QColor unknownWindowColor();
 // coordinates; the pattern and the pens keep their size in device pixels at any zoom.
 void paintUnknownWindow(QPainter &painter, const QRectF &area, const QRectF &outline);
 
+// Floor pixels (SPEC 4b) in both views: a pale green, far from the magenta of pixels above T.
+inline const QColor kFloorTint{190, 235, 170};
+
 // q in whole percent, rounded down: an unknown window never reads as reaching min-known.
 QString knownShareText(double known);
 

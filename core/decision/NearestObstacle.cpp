@@ -7,7 +7,7 @@
 namespace stereoavoid {
 
 std::optional<double> nearestObstacleDisparity(const DisparityMap &map, const FrameStats &stats, int window,
-                                               double share, long long minPixels)
+                                               const FloorProfile &floor, double share, long long minPixels)
 {
     if (window < 0 || window >= kWindowCount)
         return std::nullopt;
@@ -23,7 +23,7 @@ std::optional<double> nearestObstacleDisparity(const DisparityMap &map, const Fr
     for (int y = top; y < bottom; ++y) {
         const float *row = map.pixels.ptr<float>(y);
         for (int x = begin; x < end; ++x) {
-            if (row[x] == row[x]) // the statistics' validity: only NaN is unknown
+            if (row[x] == row[x] && !floor.isFloor(y, row[x])) // the statistics' validity: only NaN is unknown
                 valid.push_back(row[x]);
         }
     }

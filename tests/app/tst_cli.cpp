@@ -35,6 +35,67 @@ class TestCli : public QObject
     QTemporaryDir m_dir;
 
 private slots:
+    // Ground handling that cannot work is refused, naming what is missing (SPEC 4b).
+    void groundNeedsAMountAndACalibration_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("says");
+        const QStringList pair{"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right",
+                               kBumblebee + "chair01_right.jpg"};
+        QTest::newRow("no height") << pair + QStringList{"--ground", "model", "--camera-pitch", "10", "--calibration",
+                                                         kBumblebee + "stereo.yaml"}
+                                   << "--camera-height";
+        QTest::newRow("no pitch") << pair + QStringList{"--ground", "fit", "--camera-height", "0.5", "--calibration",
+                                                        kBumblebee + "stereo.yaml"}
+                                  << "--camera-pitch";
+        QTest::newRow("no calibration") << pair + QStringList{"--ground", "model", "--camera-height", "0.5",
+                                                              "--camera-pitch", "10"}
+                                        << "--calibration";
+        QTest::newRow("a map without calibration")
+            << QStringList{"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--ground", "model",
+                           "--camera-height", "0.5", "--camera-pitch", "10"}
+            << "--calibration";
+        QTest::newRow("a calibration for a map, without ground")
+            << QStringList{"--headless", "--disparity", kTeddy, "--calibration", kBumblebee + "stereo.yaml"}
+            << "--ground";
+        QTest::newRow("a height out of range") << pair + QStringList{"--camera-height", "0"} << "--camera-height";
+        QTest::newRow("a pitch out of range") << pair + QStringList{"--camera-pitch", "95"} << "--camera-pitch";
+    }
+
+    void groundNeedsAMountAndACalibration()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, says);
+        const Run r = run(arguments);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(says), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+    }
+
+    // A map given with --disparity and a calibration for its geometry: the floor of the mount is
+    // labelled, and the line says which mount it used.
+    void groundOnAGivenMap()
+    {
+        const Run r = run({"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--calibration",
+                           kBumblebee + "stereo.yaml", "--ground", "model", "--camera-height", "0.5", "--camera-pitch",
+                           "20"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject g = o["ground"].toObject();
+        QCOMPARE(g["mode"].toString(), QStringLiteral("model"));
+        QCOMPARE(g["height_m"].toDouble(), 0.5);
+        QCOMPARE(g["pitch_deg"].toDouble(), 20.0);
+        QCOMPARE(g["fitted"].toBool(), false);
+        for (const QJsonValue &w : o["windows"].toArray())
+            QVERIFY(w.toObject().contains("floor"));
+        // Without ground handling the line says so, and nothing is floor.
+        const Run off = run({"--headless", "--disparity", kTeddy, "--disparity-scale", "4"});
+        const QJsonObject offLine = QJsonDocument::fromJson(off.out).object();
+        QCOMPARE(offLine["ground"].toObject()["mode"].toString(), QStringLiteral("off"));
+        QVERIFY(offLine["ground"].toObject()["height_m"].isNull());
+        QCOMPARE(offLine["windows"].toArray()[1].toObject()["floor"].toInt(), 0);
+    }
+
     void teddyMatchesAPlainComputation()
     {
         const Run r = run({"--headless", "--disparity", kTeddy, "--disparity-scale", "4", "--threshold", "40"});

@@ -32,6 +32,62 @@ class TestSimCli : public QObject
     QTemporaryDir m_dir;
 
 private slots:
+    // SPEC 4b on the bundled pitched course (0.30 m high, 25 degrees down, open floor ahead):
+    // without ground handling the floor near the robot is above T and blocks the center; with
+    // the model or the fit every method says forward and no floor pixel is above T.
+    void thePitchedCamerasFloorIsNotAnObstacle_data()
+    {
+        QTest::addColumn<QString>("ground");
+        QTest::newRow("off") << "off";
+        QTest::newRow("model") << "model";
+        QTest::newRow("fit") << "fit";
+    }
+
+    void thePitchedCamerasFloorIsNotAnObstacle()
+    {
+        QFETCH(QString, ground);
+        const Run r = run({"--headless", "--source", "sim:pitched", "--ground", ground, "--frames", "2"});
+        QCOMPARE(r.exitCode, 0);
+        for (const QByteArray &line : r.out.trimmed().split('\n')) {
+            const QJsonObject o = QJsonDocument::fromJson(line).object();
+            const QJsonObject g = o["ground"].toObject();
+            QCOMPARE(g["mode"].toString(), ground);
+            // The course's camera is the mount when none is given (fitted: close to it).
+            QVERIFY2(std::abs(g["height_m"].toDouble() - 0.30) < (ground == "fit" ? 0.01 : 1e-12), line.constData());
+            const QJsonArray windows = o["windows"].toArray();
+            const QJsonObject decisions = o["decisions"].toObject();
+            if (ground == "off") {
+                QVERIFY2(windows[1].toObject()["fraction"].toDouble() > 0.15, line.constData());
+                QVERIFY2(decisions["multi"].toString() != "forward", line.constData());
+                QCOMPARE(windows[1].toObject()["floor"].toInt(), 0);
+                continue;
+            }
+            QVERIFY(std::abs(g["pitch_deg"].toDouble() - 25.0) < 0.5);
+            QCOMPARE(g["fitted"].toBool(), ground == "fit");
+            for (const char *method : {"mean", "threshold", "multi"})
+                QVERIFY2(decisions[method].toString() == "forward", line.constData());
+            for (const QJsonValue &w : windows) {
+                QVERIFY2(w.toObject()["floor"].toInt() > 10000, line.constData());
+                QVERIFY2(w.toObject()["fraction"].toDouble() < 0.001, line.constData()); // a few stray matches at most
+            }
+        }
+    }
+
+    // The fit from a mount 20 % too high and 10 degrees off: after 10 frames, within SPEC 4b's
+    // 10 % and 2 degrees.
+    void theFitFindsTheMountFromAWrongStart()
+    {
+        const Run r = run({"--headless", "--source", "sim:pitched", "--ground", "fit", "--camera-height", "0.36",
+                           "--camera-pitch", "15", "--frames", "10"});
+        QCOMPARE(r.exitCode, 0);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 10);
+        const QJsonObject g = QJsonDocument::fromJson(lines.last()).object()["ground"].toObject();
+        QVERIFY2(g["fitted"].toBool(), lines.last().constData());
+        QVERIFY2(std::abs(g["height_m"].toDouble() - 0.30) <= 0.03, lines.last().constData());
+        QVERIFY2(std::abs(g["pitch_deg"].toDouble() - 25.0) <= 2.0, lines.last().constData());
+    }
+
     void aSimulatedSourceGivesItsTruthInEveryLine()
     {
         const Run r = run({"--headless", "--source", "sim:corridor", "--frames", "3"});

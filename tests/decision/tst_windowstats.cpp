@@ -405,6 +405,92 @@ private slots:
             QCOMPARE(obstacle.above, plain.a + plain.n - plain.v);
         }
     }
+
+    // SPEC 4b: a floor pixel is valid, counts as disparity 0, is never above T, and leaves the
+    // known share (4a). 30x10 map, T = 20, the floor seen at 50 px on rows 5..9 (tolerance 2).
+    void floorPixelsAreNotObstacles()
+    {
+        DisparityMap map = uniformMap(30, 10, 10.0f);
+        for (int y = 5; y < 10; ++y)
+            for (int x = 0; x < 30; ++x)
+                map.pixels(y, x) = 50.0f + float((x % 5) - 2); // 48..52: all within the tolerance
+        map.pixels(9, 12) = 53.0f;   // beyond the tolerance: an obstacle pixel above T
+        map.pixels(7, 15) = kNaN;    // unmatched: not floor, not valid
+        map.pixels(2, 11) = 50.0f;   // row 2 sees no floor: an obstacle at 50 px
+        FloorProfile floor;
+        floor.disparity.assign(10, kNaN);
+        for (int y = 5; y < 10; ++y)
+            floor.disparity[std::size_t(y)] = 50.0f;
+        floor.tolerance = 2.0f;
+
+        const FrameStats off = computeWindowStats(map, 20.0, Band{});
+        const FrameStats on = computeWindowStats(map, 20.0, Band{}, floor);
+        const WindowStats &c0 = off.windows[CenterWindow];
+        const WindowStats &c = on.windows[CenterWindow];
+        QCOMPARE(c0.floor, 0);
+        QCOMPARE(c0.above, 50); // the 49 matched floor-row pixels and row 2's obstacle
+        QCOMPARE(c.pixels, 100);
+        QCOMPARE(c.valid, 99);
+        QCOMPARE(c.floor, 48);  // 50 floor-row pixels, minus the NaN and the 53 px one
+        QCOMPARE(c.above, 2);   // the 53 px pixel and row 2's obstacle
+        // Sum: 50 rows-0..4 pixels at 10 (one of them 50), the 53, the floor as 0.
+        QCOMPARE(c.sum, 49 * 10.0 + 50.0 + 53.0);
+        // q = (V - F) / (N - F) = 51 / 52.
+        const WindowSummary s = summarize(c, InvalidPolicy::Zero, 255.0, 0.25);
+        QCOMPARE(s.known, 51.0 / 52.0);
+        QCOMPARE(s.mean, c.sum / 100.0);
+        QCOMPARE(s.fraction, 2.0 / 100.0);
+    }
+
+    // A textured floor under a textureless wall: the floor's matches do not make the wall known.
+    void texturedFloorDoesNotMakeAWallKnown()
+    {
+        DisparityMap map = uniformMap(30, 10, kNaN); // rows 0..5: a wall nothing matched
+        for (int y = 6; y < 10; ++y)
+            for (int x = 0; x < 30; ++x)
+                map.pixels(y, x) = 40.0f;
+        FloorProfile floor;
+        floor.disparity.assign(10, 40.0f);
+        const WindowSummary without = summarize(computeWindowStats(map, 20.0, Band{}).windows[CenterWindow],
+                                                InvalidPolicy::Zero, 255.0, 0.25);
+        const WindowSummary with = summarize(computeWindowStats(map, 20.0, Band{}, floor).windows[CenterWindow],
+                                             InvalidPolicy::Zero, 255.0, 0.25);
+        QCOMPARE(without.known, 0.4); // the floor makes the window look 40 % known
+        QVERIFY(!without.unknown);
+        QCOMPARE(with.known, 0.0);    // nothing above the floor was matched
+        QVERIFY(with.unknown);
+
+        // A window that is all floor is known (q = 1), and free.
+        map.pixels.setTo(40.0f);
+        const WindowSummary allFloor = summarize(computeWindowStats(map, 20.0, Band{}, floor).windows[CenterWindow],
+                                                 InvalidPolicy::Zero, 255.0, 0.25);
+        QCOMPARE(allFloor.known, 1.0);
+        QCOMPARE(allFloor.fraction, 0.0);
+    }
+
+    // A pitched camera's floor (SPEC 4b's formula) over the whole image: above T without ground
+    // handling, so every window is blocked; with it, nothing is.
+    void pitchedFloorBlocksOnlyWithoutGround()
+    {
+        const FloorGeometry geometry{250.0, 0.12, 119.5};
+        const CameraMount mount{0.30, 25.0};
+        DisparityMap map = uniformMap(320, 240, 0.0f);
+        for (int y = 0; y < 240; ++y)
+            map.pixels.row(y).setTo(std::max(0.0, floorDisparity(geometry, mount, y)));
+        DecisionParameters p;
+        p.threshold = 60.0;
+        const FrameDecision off = evaluate(map, p);
+        QVERIFY(off.decisions.multi == Direction::Rotate);
+        QVERIFY(off.summaries[CenterWindow].fraction > 0.25);
+        GroundOutcome ground;
+        ground.mode = GroundMode::Model;
+        ground.mount = mount;
+        ground.floor = floorProfile(geometry, mount, 240, 3.0);
+        const FrameDecision on = evaluate(map, p, ground);
+        QVERIFY(on.decisions == (Decisions{Direction::Forward, Direction::Forward, Direction::Forward}));
+        for (const WindowSummary &w : on.summaries)
+            QCOMPARE(w.fraction, 0.0);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestWindowStats)

@@ -12,6 +12,34 @@ class TestSettingsCheck : public QObject
 private slots:
     void defaultsWork() { QVERIFY(checkReachable(Settings{}, 480)); }
 
+    // SPEC 4b: model and fit need the mount (given, or the source's) and a calibration.
+    void groundNeedsItsMountAndCalibration()
+    {
+        Settings s;
+        QVERIFY(checkGround(s, false, std::nullopt)); // off needs nothing
+        s.decision.ground.mode = GroundMode::Model;
+        const auto noHeight = checkGround(s, true, std::nullopt);
+        QVERIFY(!noHeight);
+        QVERIFY2(noHeight.error().find("--camera-height") != std::string::npos, noHeight.error().c_str());
+        s.decision.ground.heightM = 0.4;
+        const auto noPitch = checkGround(s, true, std::nullopt);
+        QVERIFY(!noPitch);
+        QVERIFY2(noPitch.error().find("--camera-pitch") != std::string::npos, noPitch.error().c_str());
+        s.decision.ground.pitchDeg = 10.0;
+        QVERIFY(checkGround(s, true, std::nullopt));
+        const auto uncalibrated = checkGround(s, false, std::nullopt);
+        QVERIFY(!uncalibrated);
+        QVERIFY2(uncalibrated.error().find("--calibration") != std::string::npos, uncalibrated.error().c_str());
+        // A simulated source knows its mount: nothing needs to be given.
+        Settings fit;
+        fit.decision.ground.mode = GroundMode::Fit;
+        QVERIFY(checkGround(fit, true, CameraMount{0.3, 25.0}));
+        // Each part given overrides the source's.
+        fit.decision.ground.pitchDeg = 20.0;
+        QVERIFY(resolveMount(fit.decision.ground, CameraMount{0.3, 25.0}) == (CameraMount{0.3, 20.0}));
+        QVERIFY(!resolveMount(fit.decision.ground, std::nullopt));
+    }
+
     void unreachableThreshold_data()
     {
         QTest::addColumn<double>("threshold");

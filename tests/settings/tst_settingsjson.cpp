@@ -35,6 +35,37 @@ private slots:
         QVERIFY(back->matcher == s.matcher);
     }
 
+    // The mount has no default: unset, a profile leaves it out, so loading it keeps it unset.
+    void theMountIsWrittenOnlyWhenGiven()
+    {
+        Settings s;
+        s.decision.ground.mode = GroundMode::Fit;
+        s.decision.ground.tolerancePx = 2.5;
+        QJsonObject json = settingsToJson(s);
+        QJsonObject parameters = json["parameters"].toObject();
+        QCOMPARE(parameters["ground"].toString(), QStringLiteral("fit"));
+        QVERIFY(!parameters.contains("camera-height") && !parameters.contains("camera-pitch"));
+        auto back = settingsFromJson(json);
+        QVERIFY(back);
+        QVERIFY(back->decision == s.decision);
+        QVERIFY(!back->decision.ground.heightM);
+
+        s.decision.ground.heightM = 0.42;
+        s.decision.ground.pitchDeg = -3.5;
+        json = settingsToJson(s);
+        QCOMPARE(json["parameters"].toObject()["camera-height"].toDouble(), 0.42);
+        back = settingsFromJson(json);
+        QVERIFY(back);
+        QVERIFY(back->decision.ground == s.decision.ground);
+        // Out of range in a profile: named.
+        parameters = json["parameters"].toObject();
+        parameters["camera-pitch"] = 120;
+        json["parameters"] = parameters;
+        back = settingsFromJson(json);
+        QVERIFY(!back);
+        QVERIFY2(back.error().find("camera-pitch") != std::string::npos, back.error().c_str());
+    }
+
     void absentFieldsKeepTheBase()
     {
         Settings base;

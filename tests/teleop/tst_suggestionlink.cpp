@@ -417,17 +417,24 @@ private slots:
         QCOMPARE(stats.windows[CenterWindow].valid, 99);
 
         // 1 % of 99 valid pixels: the largest value, the false match.
-        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, 0.01, 10), 90.0);
+        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, {}, 0.01, 10), 90.0);
         // 5 %: five pixels at or above it, the object.
-        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, 0.05, 10), 40.0);
+        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, {}, 0.05, 10), 40.0);
         // 50 %: the background.
-        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, 0.5, 10), 5.0);
-        QCOMPARE(*nearestObstacleDisparity(map, stats, LeftWindow, 0.05, 10), 5.0);
+        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, {}, 0.5, 10), 5.0);
+        QCOMPARE(*nearestObstacleDisparity(map, stats, LeftWindow, {}, 0.05, 10), 5.0);
         // Too few valid pixels, or no such window: nothing.
-        QVERIFY(!nearestObstacleDisparity(map, stats, CenterWindow, 0.05, 100));
+        QVERIFY(!nearestObstacleDisparity(map, stats, CenterWindow, {}, 0.05, 100));
         QVERIFY(!nearestObstacleDisparity(map, stats, 3));
+        // Floor is not an obstacle: with row 8 seeing the floor at 90 px, the false match there
+        // is floor, and the object is the nearest thing.
+        FloorProfile floor;
+        floor.disparity.assign(10, std::numeric_limits<float>::quiet_NaN());
+        floor.disparity[8] = 89.0f;
+        floor.tolerance = 3.0f;
+        QCOMPARE(*nearestObstacleDisparity(map, stats, CenterWindow, floor, 0.01, 10), 40.0);
         map.pixels.setTo(std::numeric_limits<float>::quiet_NaN());
-        QVERIFY(!nearestObstacleDisparity(map, stats, CenterWindow, 0.05, 1));
+        QVERIFY(!nearestObstacleDisparity(map, stats, CenterWindow, {}, 0.05, 1));
     }
 };
 

@@ -515,6 +515,43 @@ private slots:
         QVERIFY(!text("leftMean").contains(QLatin1String("unknown")));
     }
 
+    // Beside the statistics: each window's floor share and the mount the frame used (SPEC 4b).
+    void statisticsShowTheFloorAndTheMount()
+    {
+        FrameReport report;
+        report.decision.stats.windows = windowColumns(300);
+        for (WindowStats &w : report.decision.stats.windows) {
+            w.pixels = 1000;
+            w.valid = 900;
+            w.floor = 400;
+        }
+        WindowStatsPanel panel;
+        const auto text = [&](const char *name) {
+            const auto *l = panel.findChild<QLabel *>(QString::fromLatin1(name));
+            return l ? l->text() : QStringLiteral("<no label %1>").arg(QLatin1String(name));
+        };
+        panel.setReport(report);
+        QCOMPARE(text("centerFloor"), QStringLiteral("40 %"));
+        QVERIFY2(text("groundLine").contains(QLatin1String("off")), qPrintable(text("groundLine")));
+
+        report.decision.ground.mode = GroundMode::Fit;
+        report.decision.ground.mount = CameraMount{0.312, 24.46};
+        report.decision.ground.fitted = true;
+        panel.setReport(report);
+        QVERIFY2(text("groundLine").contains(QLatin1String("fitted")) && text("groundLine").contains(QLatin1String("0.31 m"))
+                     && text("groundLine").contains(QStringLiteral("24.5°")),
+                 qPrintable(text("groundLine")));
+        report.decision.ground.fitted = false;
+        panel.setReport(report);
+        QVERIFY2(text("groundLine").contains(QLatin1String("Fit failed")), qPrintable(text("groundLine")));
+        report.decision.ground.mode = GroundMode::Model;
+        report.decision.ground.mount.reset();
+        report.decision.ground.unavailable = "--ground model needs a calibration (--calibration)";
+        panel.setReport(report);
+        QVERIFY2(text("groundLine").contains(QLatin1String("unavailable")), qPrintable(text("groundLine")));
+        QVERIFY(panel.findChild<QLabel *>(QStringLiteral("groundLine"))->toolTip().contains(QLatin1String("--calibration")));
+    }
+
     void knownShareNeverRoundsUpToTheLimit()
     {
         QCOMPARE(knownShareText(0.2499), QStringLiteral("24 %"));

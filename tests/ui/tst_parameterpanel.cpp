@@ -466,6 +466,53 @@ private slots:
         QVERIFY(sameSettings(panel.settings(), s)); // the last good settings
     }
 
+    // SPEC 4b in the panel: a ground mode without the mount or a calibration is refused with the
+    // message; a mount typed in first, or one the source knows, lets it through.
+    void groundNeedsAMount()
+    {
+        ParameterPanel panel;
+        panel.setSettings(Settings{});
+        panel.show();
+        Emitted emitted(panel);
+        auto *label = panel.findChild<QLabel *>("message");
+        auto *mode = panel.findChild<QComboBox *>("ground");
+        auto *height = panel.findChild<QDoubleSpinBox *>("camera-height");
+        auto *pitch = panel.findChild<QDoubleSpinBox *>("camera-pitch");
+        QVERIFY(mode && height && pitch);
+        QCOMPARE(height->text(), QStringLiteral("not given"));
+        QCOMPARE(pitch->text(), QStringLiteral("not given"));
+
+        mode->setCurrentIndex(mode->findText("model"));
+        QVERIFY(emitted.values.empty());
+        QVERIFY2(label->text().contains("--camera-height"), qPrintable(label->text()));
+        QVERIFY(panel.settings().decision.ground.mode == GroundMode::Off);
+
+        height->setValue(0.3);
+        pitch->setValue(25.0);
+        // Given now, but no calibration yet.
+        QVERIFY2(label->text().contains("calibration"), qPrintable(label->text()));
+        auto calibration = readCalibration(STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml");
+        QVERIFY(calibration);
+        panel.setCalibration(*calibration);
+        mode->setCurrentIndex(mode->findText("fit"));
+        mode->setCurrentIndex(mode->findText("model"));
+        QVERIFY(!emitted.values.empty());
+        const GroundParameters &ground = panel.settings().decision.ground;
+        QVERIFY(ground.mode == GroundMode::Model);
+        QVERIFY(ground.mount() == (CameraMount{0.3, 25.0}));
+
+        // The lowest position is "not given" again; with a simulated camera's mount that is fine.
+        ParameterPanel sim;
+        sim.setSettings(Settings{});
+        sim.setCalibration(*calibration);
+        sim.setSourceMount(CameraMount{0.4, 10.0});
+        Emitted simEmitted(sim);
+        sim.findChild<QComboBox *>("ground")->setCurrentIndex(2); // fit
+        QCOMPARE(simEmitted.values.size(), std::size_t(1));
+        QVERIFY(sim.settings().decision.ground.mode == GroundMode::Fit);
+        QVERIFY(!sim.settings().decision.ground.heightM);
+    }
+
     void refusesAnInvalidCombination()
     {
         QFETCH(QString, matcher);

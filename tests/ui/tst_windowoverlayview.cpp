@@ -1,10 +1,13 @@
 // The view paints the image and the three windows under one transform (checked on grab()).
 #include "core/decision/Decision.h"
+#include "ui/DecisionMasks.h"
 #include "ui/DirectionStyle.h"
 #include "ui/DisparityColorizer.h"
 #include "ui/WindowOverlayView.h"
 
 #include <QTest>
+
+#include <cmath>
 
 using namespace stereoavoid;
 
@@ -63,6 +66,33 @@ class TestWindowOverlayView : public QObject
     Q_OBJECT
 
 private slots:
+    // Floor pixels get their own tint and never the above-T one (SPEC 4b: floor is never above T).
+    void floorIsTintedApartFromAboveT()
+    {
+        DisparityMap map;
+        map.pixels = cv::Mat1f(4, 6, 10.0f);
+        map.pixels.row(3).setTo(80.0f); // the floor on row 3, above T = 50
+        map.pixels(3, 5) = 95.0f;       // beyond the tolerance: an obstacle
+        map.pixels(1, 1) = 70.0f;       // no floor on row 1: an obstacle
+        map.blindColumns = 1;
+        FloorProfile floor;
+        floor.disparity = {std::nanf(""), std::nanf(""), std::nanf(""), 80.0f};
+        floor.tolerance = 3.0f;
+        const QImage above = aboveThresholdMask(map, 50.0, floor);
+        const QImage floorMask = floorMaskImage(map, floor);
+        QCOMPARE(above.format(), QImage::Format_Alpha8);
+        QCOMPARE(qAlpha(above.pixel(1, 1)), 255);
+        QCOMPARE(qAlpha(above.pixel(5, 3)), 255);
+        QCOMPARE(qAlpha(above.pixel(2, 3)), 0);
+        QCOMPARE(qAlpha(floorMask.pixel(2, 3)), 255);
+        QCOMPARE(qAlpha(floorMask.pixel(5, 3)), 0);
+        QCOMPARE(qAlpha(floorMask.pixel(0, 3)), 0); // the blind band is never floor
+        QCOMPARE(qAlpha(floorMask.pixel(1, 1)), 0);
+        // Without ground handling: no floor mask, and the whole row is above T.
+        QVERIFY(floorMaskImage(map, FloorProfile{}).isNull());
+        QCOMPARE(qAlpha(aboveThresholdMask(map, 50.0, FloorProfile{}).pixel(2, 3)), 255);
+    }
+
     void overlaysAreWhereTheWindowsAre()
     {
         DisparityMap map;
