@@ -8,7 +8,7 @@ namespace stereoavoid {
 
 namespace {
 
-const char *const kStages[] = {"wait", "rectify", "match", "decide"};
+const char *const kStages[] = {"wait", "rectify", "match", "ground", "decide"};
 
 QString number(double value) { return std::isfinite(value) ? QString::number(value, 'g', 10) : QString(); }
 

@@ -84,6 +84,7 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     result.report.source = pair.origin;
     result.report.calibration = m_processor.calibration();
     result.report.timingsMs = {{"rectify", frame->rectifyMs}, {"match", frame->matchMs}};
+    result.sourceMount = m_sourceMount;
     if (const auto &calibration = m_processor.calibration())
         result.floorGeometry = floorGeometryOf(*calibration, {result.disparity.width(), result.disparity.height()});
     if (pair.truth) {
@@ -93,7 +94,7 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     }
     const DecisionParameters parameters = m_settings.decisionParameters();
     const GroundParameters &ground = parameters.ground;
-    const std::optional<CameraMount> given = resolveMount(ground, m_sourceMount);
+    const std::optional<CameraMount> given = resolveMount(ground, result.sourceMount);
     if (ground.mode == GroundMode::Fit && given && result.floorGeometry) {
         // The fit of this frame, smoothed with the frames before; decideAgain keeps it.
         const auto start = std::chrono::steady_clock::now();
@@ -120,7 +121,7 @@ GroundOutcome FrameAnalyzer::groundFor(const FrameResult &previous, const Decisi
     const GroundParameters &p = parameters.ground;
     GroundOutcome outcome;
     outcome.mode = p.mode;
-    outcome.mount = resolveMount(p, m_sourceMount);
+    outcome.mount = resolveMount(p, previous.sourceMount);
     if (p.mode == GroundMode::Off)
         return outcome;
     if (!previous.floorGeometry) {

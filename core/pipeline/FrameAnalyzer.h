@@ -23,6 +23,7 @@ struct FrameResult {
     DisparityMap disparity;
     DisparityMap groundTruth; // a simulated frame's exact map at the processed size; else empty
     std::optional<FloorGeometry> floorGeometry; // of the calibration at the processed size, when calibrated
+    std::optional<CameraMount> sourceMount;     // the mount the source knows (a simulated camera's)
     std::int64_t captureTimestampUs = 0;
 };
 

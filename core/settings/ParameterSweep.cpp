@@ -42,8 +42,10 @@ std::expected<SweepAxis, std::string> parseSweepAxis(std::string_view text)
     axis.key = std::string(text.substr(0, equals));
     const std::string_view values = text.substr(equals + 1);
     const ParameterSpec *spec = findParameter(axis.key);
-    if (!spec || spec->group != "decision" || spec->kind == ParameterKind::Fractions)
-        return std::unexpected("--sweep: '" + axis.key + "' cannot be swept; allowed: threshold, rate, method, invalid");
+    // Decision and ground settings: they re-decide on a frame's map; the matcher's would match again.
+    if (!spec || (spec->group != "decision" && spec->group != "ground") || spec->kind == ParameterKind::Fractions)
+        return std::unexpected("--sweep: '" + axis.key + "' cannot be swept; allowed: threshold, rate, method, invalid, "
+                               "min-known, ground, camera-height, camera-pitch, ground-tolerance");
 
     if (spec->kind == ParameterKind::Choice) {
         for (std::string_view v : split(values, ','))

@@ -73,6 +73,24 @@ private slots:
         }
     }
 
+    // A sweep over the ground modes re-decides each frame with each; the course gives the mount.
+    void aSweepComparesTheGroundModes()
+    {
+        const QString report = m_dir.filePath(QStringLiteral("ground-sweep.csv"));
+        const Run r = run({"--source", "sim:pitched", "--frames", "2", "--sweep", "ground=off,model,fit", "--report", report});
+        QCOMPARE(r.exitCode, 0);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 3);
+        for (const QByteArray &line : lines) {
+            const QJsonObject o = QJsonDocument::fromJson(line).object();
+            const bool off = o["setting"].toString() == QLatin1String("ground=off");
+            QVERIFY2(o["forward"].toInt() == (off ? 0 : 2), line.constData());
+        }
+        QFile rows(report);
+        QVERIFY(rows.open(QIODevice::ReadOnly));
+        QVERIFY(rows.readLine().contains("ground,camera_height_m,camera_pitch_deg,ground_tolerance"));
+    }
+
     // The fit from a mount 20 % too high and 10 degrees off: after 10 frames, within SPEC 4b's
     // 10 % and 2 degrees.
     void theFitFindsTheMountFromAWrongStart()
