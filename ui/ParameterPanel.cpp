@@ -490,6 +490,21 @@ void ParameterPanel::showMetres()
     m_thresholdMetres->setValue(std::isfinite(depth) ? depth : kMaxMetres);
 }
 
+void ParameterPanel::setSourceMount(std::optional<CameraMount> mount)
+{
+    m_sourceMount = mount;
+    for (const Row &row : m_rows) {
+        if (!row.real || !row.spec->optional)
+            continue;
+        QString text = tr("not given");
+        if (mount && row.spec->key == "camera-height")
+            text = tr("source's %1 m").arg(mount->heightM, 0, 'f', 2);
+        else if (mount && row.spec->key == "camera-pitch")
+            text = tr("source's %1°").arg(mount->pitchDeg, 0, 'f', 1);
+        row.real->setSpecialValueText(text);
+    }
+}
+
 void ParameterPanel::accept()
 {
     if (auto valid = m_shown.matcher.validate(); !valid) {

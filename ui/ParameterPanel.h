@@ -51,7 +51,8 @@ public:
     void setCalibration(const std::optional<StereoCalibration> &calibration);
     void setProfileDialogs(std::shared_ptr<ProfileDialogs> dialogs);
     // The mount the source knows (a simulated camera's): with it, the ground modes need no mount given.
-    void setSourceMount(std::optional<CameraMount> mount) { m_sourceMount = mount; }
+    // The mount rows' "not given" then shows the source's value.
+    void setSourceMount(std::optional<CameraMount> mount);
     // The processed frames' height, so that a band holding no row is refused (0: not known yet).
     void setFrameHeight(int height) { m_frameHeight = height; }
 

@@ -506,6 +506,7 @@ private slots:
         sim.setSettings(Settings{});
         sim.setCalibration(*calibration);
         sim.setSourceMount(CameraMount{0.4, 10.0});
+        QCOMPARE(sim.findChild<QDoubleSpinBox *>("camera-height")->text(), QStringLiteral("source's 0.40 m"));
         Emitted simEmitted(sim);
         sim.findChild<QComboBox *>("ground")->setCurrentIndex(2); // fit
         QCOMPARE(simEmitted.values.size(), std::size_t(1));
