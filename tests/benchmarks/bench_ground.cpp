@@ -32,19 +32,6 @@ constexpr double kTolerance = 3.0;
 const std::string kCourses = STEREOAVOID_TESTS_DATA "/courses/";
 const std::string kShared = STEREOAVOID_SHARED_DATA;
 
-std::string cpuModel()
-{
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line)) {
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            return colon == std::string::npos ? line : line.substr(line.find_first_not_of(" \t", colon + 1));
-        }
-    }
-    return "unknown";
-}
-
 struct Spread {
     double median, min, max;
 };

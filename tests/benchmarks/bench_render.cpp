@@ -20,19 +20,6 @@ namespace {
 
 constexpr int kRuns = 15;
 
-std::string cpuModel()
-{
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line)) {
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            return colon == std::string::npos ? line : line.substr(line.find_first_not_of(" \t", colon + 1));
-        }
-    }
-    return "unknown";
-}
-
 const char *const kCorridor = R"({"name": "corridor",
  "camera": {"width": 640, "height": 480, "focal_px": 500, "baseline_m": 0.12, "height_m": 0.40, "pitch_deg": 5},
  "robot": {"radius_m": 0.25, "speed_mps": 0.30, "turn_dps": 45, "rate_hz": 10},
