@@ -104,6 +104,7 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
         }
         const GroundFit fit = fitGround(result.disparity, *result.floorGeometry,
                                         m_groundTracker.estimate().value_or(*given), *given, ground.tolerancePx);
+        result.report.parameters = parameters;
         result.report.decision.ground.mode = GroundMode::Fit;
         result.report.decision.ground.mount = m_groundTracker.update(fit, *given);
         result.report.decision.ground.fitted = fit.fitted;
@@ -135,7 +136,11 @@ GroundOutcome FrameAnalyzer::groundFor(const FrameResult &previous, const Decisi
     const FloorGeometry &geometry = *previous.floorGeometry;
     if (p.mode == GroundMode::Fit) {
         const GroundOutcome &before = previous.report.decision.ground;
-        if (before.mode == GroundMode::Fit && before.mount && before.unavailable.empty()) {
+        // The frame's own fit is kept while it started from the same mount; another mount given
+        // (a sweep over it, an edit) fits this frame again from there.
+        const bool sameStart = resolveMount(previous.report.parameters.ground, previous.sourceMount) == outcome.mount
+            && previous.report.parameters.ground.tolerancePx == p.tolerancePx;
+        if (before.mode == GroundMode::Fit && before.mount && before.unavailable.empty() && sameStart) {
             outcome.mount = before.mount; // this frame's fit, smoothed (analyze)
             outcome.fitted = before.fitted;
         } else {
