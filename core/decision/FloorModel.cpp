@@ -7,11 +7,25 @@
 
 namespace stereoavoid {
 
+namespace {
+constexpr double kRadian = std::numbers::pi / 180.0;
+} // namespace
+
+FloorLine floorLine(const FloorGeometry &geometry, const CameraMount &mount)
+{
+    const double k = geometry.baselineM / mount.heightM, theta = mount.pitchDeg * kRadian;
+    return {k * std::cos(theta), k * geometry.focalPx * std::sin(theta)};
+}
+
+CameraMount mountOfLine(const FloorGeometry &geometry, const FloorLine &line)
+{
+    return {geometry.baselineM / std::hypot(line.a, line.b / geometry.focalPx),
+            std::atan2(line.b, geometry.focalPx * line.a) / kRadian};
+}
+
 double floorDisparity(const FloorGeometry &geometry, const CameraMount &mount, double row)
 {
-    const double theta = mount.pitchDeg * std::numbers::pi / 180.0;
-    return geometry.baselineM / mount.heightM
-        * (geometry.focalPx * std::sin(theta) + (row - geometry.cy) * std::cos(theta));
+    return floorLine(geometry, mount).at(row, geometry.cy);
 }
 
 FloorProfile floorProfile(const FloorGeometry &geometry, const CameraMount &mount, int rows, double tolerancePx)

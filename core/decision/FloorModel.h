@@ -18,8 +18,19 @@ struct FloorGeometry {
     bool operator==(const FloorGeometry &) const = default;
 };
 
-// The floor's disparity on row v of a camera at `mount` (SPEC 4b):
-// d_floor(v) = (B / h) (f sin(theta) + (v - cy) cos(theta)); 0 or less where the row sees no floor.
+// SPEC 4b's floor as a line of the v-disparity image: d_floor(v) = (B / h) (f sin(theta) + (v - cy)
+// cos(theta)) = a (v - cy) + b, with a = B cos(theta) / h px per row and b = B f sin(theta) / h.
+struct FloorLine {
+    double a = 0.0;
+    double b = 0.0;
+    double at(double row, double cy) const { return a * (row - cy) + b; }
+};
+
+FloorLine floorLine(const FloorGeometry &geometry, const CameraMount &mount);
+// The mount of a line, its inverse: tan(theta) = b / (f a), h = B / hypot(a, b / f).
+CameraMount mountOfLine(const FloorGeometry &geometry, const FloorLine &line);
+
+// The floor's disparity on row v of a camera at `mount`; 0 or less where the row sees no floor.
 double floorDisparity(const FloorGeometry &geometry, const CameraMount &mount, double row);
 
 // The floor of one frame, row by row, and how close a pixel must be to it to be floor.

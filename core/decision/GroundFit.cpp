@@ -93,16 +93,11 @@ constexpr int kMinRows = 10;
 constexpr int kPixelsShare = 50;
 constexpr double kMinSpanTolerances = 4.0;
 
-struct Line {
-    double a = 0.0; // px of disparity per row
-    double b = 0.0; // disparity at the principal row
-    double at(double row, double cy) const { return a * (row - cy) + b; }
-};
+using Line = FloorLine;
 
 Line lineOf(const FloorGeometry &g, double logHeight, double pitchDeg)
 {
-    const double k = g.baselineM / std::exp(logHeight), t = pitchDeg * kRadian;
-    return {k * std::cos(t), k * g.focalPx * std::sin(t)};
+    return floorLine(g, {std::exp(logHeight), pitchDeg});
 }
 
 // The v-disparity image as cumulative histograms: row v, column k holds the valid pixels of row v
@@ -523,8 +518,7 @@ GroundFit fitGround(const DisparityMap &map, const FloorGeometry &geometry, cons
     if (!(line.a > 0.0) || !std::isfinite(line.b) || support.empty())
         return fit;
 
-    const CameraMount mount{geometry.baselineM / std::hypot(line.a, line.b / geometry.focalPx),
-                            std::atan2(line.b, geometry.focalPx * line.a) / kRadian};
+    const CameraMount mount = mountOfLine(geometry, line);
     const double span = line.a * (support.back().row - support.front().row);
     const bool seenEnough = fit.rows >= std::max(kMinRows, rows / kRowsShare)
         && inliers >= static_cast<double>(usableWidth) * rows / kPixelsShare
