@@ -18,18 +18,18 @@ QImage alphaImage(const cv::Mat1b &mask)
 
 } // namespace
 
-QImage aboveThresholdMask(const DisparityMap &map, double threshold, const FloorProfile &floor)
+DecisionMasks decisionMasks(const DisparityMap &map, double threshold, const FloorProfile &floor)
 {
     cv::Mat1b above;
     cv::compare(map.pixels, threshold, above, cv::CMP_GT);
-    if (!floor.empty())
-        above.setTo(0, floorMask(map, floor));
-    return alphaImage(above);
-}
-
-QImage floorMaskImage(const DisparityMap &map, const FloorProfile &floor)
-{
-    return floor.empty() ? QImage() : alphaImage(floorMask(map, floor));
+    DecisionMasks masks;
+    if (!floor.empty()) {
+        const cv::Mat1b floorPixels = floorMask(map, floor);
+        above.setTo(0, floorPixels);
+        masks.floor = alphaImage(floorPixels);
+    }
+    masks.above = alphaImage(above);
+    return masks;
 }
 
 } // namespace stereoavoid

@@ -8,8 +8,12 @@
 namespace stereoavoid {
 
 // Format_Alpha8 masks of a map at its size, for the views' tints: 255 where the pixel is above T
-// and not floor (floor is never above T, SPEC 4b), or where it is floor.
-QImage aboveThresholdMask(const DisparityMap &map, double threshold, const FloorProfile &floor);
-QImage floorMaskImage(const DisparityMap &map, const FloorProfile &floor);
+// and not floor (floor is never above T, SPEC 4b), and where it is floor (null without a floor).
+struct DecisionMasks {
+    QImage above;
+    QImage floor;
+};
+
+DecisionMasks decisionMasks(const DisparityMap &map, double threshold, const FloorProfile &floor);
 
 } // namespace stereoavoid

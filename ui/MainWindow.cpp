@@ -509,12 +509,12 @@ void MainWindow::render()
     m_views->setImageSize(reference.size());
     m_referenceView->setFrame(reference, report);
     m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
-    const FloorProfile &floor = report.decision.ground.floor;
-    const bool tint = m_tintAction->isChecked();
-    m_disparityView->setAboveMask(tint ? aboveThresholdMask(frame.disparity, report.parameters.threshold, floor) : QImage());
-    const QImage floorMask = tint ? floorMaskImage(frame.disparity, floor) : QImage();
-    m_disparityView->setFloorMask(floorMask);
-    m_referenceView->setFloorMask(floorMask);
+    const DecisionMasks masks = m_tintAction->isChecked()
+        ? decisionMasks(frame.disparity, report.parameters.threshold, report.decision.ground.floor)
+        : DecisionMasks{};
+    m_disparityView->setAboveMask(masks.above);
+    m_disparityView->setFloorMask(masks.floor);
+    m_referenceView->setFloorMask(masks.floor);
     m_suggestion->setDecisions(report.decision.decisions, report.parameters.method);
     m_windowStats->setReport(report);
     m_coursePanel->refresh();

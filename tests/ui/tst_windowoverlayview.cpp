@@ -78,8 +78,9 @@ private slots:
         FloorProfile floor;
         floor.disparity = {std::nanf(""), std::nanf(""), std::nanf(""), 80.0f};
         floor.tolerance = 3.0f;
-        const QImage above = aboveThresholdMask(map, 50.0, floor);
-        const QImage floorMask = floorMaskImage(map, floor);
+        const DecisionMasks masks = decisionMasks(map, 50.0, floor);
+        const QImage &above = masks.above;
+        const QImage &floorMask = masks.floor;
         QCOMPARE(above.format(), QImage::Format_Alpha8);
         QCOMPARE(qAlpha(above.pixel(1, 1)), 255);
         QCOMPARE(qAlpha(above.pixel(5, 3)), 255);
@@ -89,8 +90,9 @@ private slots:
         QCOMPARE(qAlpha(floorMask.pixel(0, 3)), 0); // the blind band is never floor
         QCOMPARE(qAlpha(floorMask.pixel(1, 1)), 0);
         // Without ground handling: no floor mask, and the whole row is above T.
-        QVERIFY(floorMaskImage(map, FloorProfile{}).isNull());
-        QCOMPARE(qAlpha(aboveThresholdMask(map, 50.0, FloorProfile{}).pixel(2, 3)), 255);
+        const DecisionMasks off = decisionMasks(map, 50.0, FloorProfile{});
+        QVERIFY(off.floor.isNull());
+        QCOMPARE(qAlpha(off.above.pixel(2, 3)), 255);
     }
 
     void overlaysAreWhereTheWindowsAre()
