@@ -17,6 +17,6 @@ stereoavoid_add_module(calibration
         triclops/TriclopsWarp.h triclops/TriclopsWarp.cpp
         triclops/TriclopsGeometry.h triclops/TriclopsGeometry.cpp
         triclops/TriclopsCalFile.h triclops/TriclopsCalFile.cpp
-    DEPENDS base
+    DEPENDS base decision
     PUBLIC opencv_core Eigen3::Eigen
     PRIVATE opencv_imgproc opencv_calib3d)

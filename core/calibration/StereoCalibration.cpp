@@ -117,4 +117,14 @@ std::expected<void, std::string> StereoCalibration::checkFits(ImageSize frames) 
     return {};
 }
 
+FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed)
+{
+    const double scale = calibration.imageSize.height > 0 && processed.height > 0
+        ? double(processed.height) / calibration.imageSize.height
+        : 1.0;
+    // Pixel centres sit at whole coordinates, so a row scales about -0.5.
+    return FloorGeometry{calibration.focalLength() * scale, calibration.baseline(),
+                         (calibration.principalPoint().y() + 0.5) * scale - 0.5};
+}
+
 } // namespace stereoavoid

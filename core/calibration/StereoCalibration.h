@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/base/SizeText.h"
+#include "core/decision/FloorModel.h"
 
 #include <Eigen/Core>
 
@@ -90,5 +91,9 @@ struct StereoCalibration {
     // An error naming the calibration and both sizes when it was made for other images.
     std::expected<void, std::string> checkFits(ImageSize frames) const;
 };
+
+// What the floor's disparity needs of the rectified left camera (SPEC 4b), at a processed size:
+// a downscaled map scales f and cy.
+FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed);
 
 } // namespace stereoavoid

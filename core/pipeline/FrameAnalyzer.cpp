@@ -2,6 +2,7 @@
 
 #include "core/base/Stopwatch.h"
 #include "core/decision/Decision.h"
+#include "core/settings/SettingsCheck.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,23 +37,7 @@ DisparityMap groundTruthAt(const FrameTruth &truth, const DisparityMap &processe
     return map;
 }
 
-std::string groundNeeds(GroundMode mode, std::string_view what)
-{
-    return "--ground " + std::string(toString(mode)) + " needs " + std::string(what)
-        + "; the floor counts as obstacles meanwhile";
-}
-
 } // namespace
-
-FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed)
-{
-    const double scale = calibration.imageSize.height > 0 && processed.height > 0
-        ? double(processed.height) / calibration.imageSize.height
-        : 1.0;
-    // Pixel centres sit at whole coordinates, so a row scales about -0.5.
-    return FloorGeometry{calibration.focalLength() * scale, calibration.baseline(),
-                         (calibration.principalPoint().y() + 0.5) * scale - 0.5};
-}
 
 std::expected<void, std::string> FrameAnalyzer::setSettings(const Settings &settings)
 {
@@ -125,12 +110,9 @@ GroundOutcome FrameAnalyzer::groundFor(const FrameResult &previous, const Decisi
     outcome.mount = resolveMount(p, previous.sourceMount);
     if (p.mode == GroundMode::Off)
         return outcome;
-    if (!previous.floorGeometry) {
-        outcome.unavailable = groundNeeds(p.mode, "a calibration (--calibration)");
-        return outcome;
-    }
-    if (!outcome.mount) {
-        outcome.unavailable = groundNeeds(p.mode, p.heightM ? "--camera-pitch" : "--camera-height");
+    // The start-up check (SettingsCheck), again for this frame: a source opened later may lack them.
+    if (auto usable = checkGround(p, previous.floorGeometry.has_value(), previous.sourceMount); !usable) {
+        outcome.unavailable = usable.error() + "; the floor counts as obstacles meanwhile";
         return outcome;
     }
     const FloorGeometry &geometry = *previous.floorGeometry;

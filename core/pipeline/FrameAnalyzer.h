@@ -27,9 +27,6 @@ struct FrameResult {
     std::int64_t captureTimestampUs = 0;
 };
 
-// The rectified left camera's geometry at a processed size (a downscaled map scales f and cy).
-FloorGeometry floorGeometryOf(const StereoCalibration &calibration, ImageSize processed);
-
 // The processing stage of one frame: rectify, match, statistics, decisions.
 class FrameAnalyzer
 {

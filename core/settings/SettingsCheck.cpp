@@ -50,7 +50,12 @@ std::expected<void, std::string> checkReachable(const Settings &settings, int pr
 std::expected<void, std::string> checkGround(const Settings &settings, bool calibrated,
                                              const std::optional<CameraMount> &sourceMount, const SettingName &name)
 {
-    const GroundParameters &ground = settings.decision.ground;
+    return checkGround(settings.decision.ground, calibrated, sourceMount, name);
+}
+
+std::expected<void, std::string> checkGround(const GroundParameters &ground, bool calibrated,
+                                             const std::optional<CameraMount> &sourceMount, const SettingName &name)
+{
     if (ground.mode == GroundMode::Off)
         return {};
     const std::string mode = name("ground") + " " + std::string(toString(ground.mode));

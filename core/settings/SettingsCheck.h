@@ -24,6 +24,9 @@ std::expected<void, std::string> checkReachable(const Settings &settings, int pr
 // Ground handling that cannot work (SPEC 4b): model and fit need a calibration (f, B, cy) and the
 // camera's mount, each part given or known to the source (a simulated camera). The message names
 // the missing option.
+std::expected<void, std::string> checkGround(const GroundParameters &ground, bool calibrated,
+                                             const std::optional<CameraMount> &sourceMount,
+                                             const SettingName &name = optionName);
 std::expected<void, std::string> checkGround(const Settings &settings, bool calibrated,
                                              const std::optional<CameraMount> &sourceMount,
                                              const SettingName &name = optionName);

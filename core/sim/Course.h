@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/decision/GroundParameters.h"
+
 #include <QByteArray>
 
 #include <cstddef>
@@ -36,6 +38,9 @@ struct SimCamera {
     double heightM = 0.40;
     double pitchDeg = 0; // down is positive
 };
+
+// The camera's mount above the floor (SPEC 4b), as the ground step takes it.
+inline CameraMount mountOf(const SimCamera &camera) { return {camera.heightM, camera.pitchDeg}; }
 
 struct RobotSpec {
     double radiusM = 0.25;

@@ -63,7 +63,7 @@ public:
     RobotDrive *robotDrive() override { return this; }
     std::optional<CameraMount> cameraMount() const override
     {
-        return CameraMount{course().camera.heightM, course().camera.pitchDeg};
+        return mountOf(course().camera);
     }
 
     const Course &course() const { return m_renderer.course(); }

@@ -41,12 +41,9 @@ Spread spread(const std::vector<double> &t)
     return {median(t), *std::min_element(t.begin(), t.end()), *std::max_element(t.begin(), t.end())};
 }
 
-CameraMount mountOf(const Course &course) { return {course.camera.heightM, course.camera.pitchDeg}; }
-
 FloorGeometry geometryOf(const Course &course)
 {
-    const StereoCalibration c = courseCalibration(course);
-    return {c.focalLength(), c.baseline(), c.principalPoint().y()};
+    return floorGeometryOf(courseCalibration(course), {course.camera.width, course.camera.height});
 }
 
 // The course at another image size, the focal length scaled with it (the same field of view).
@@ -61,7 +58,7 @@ Course scaled(Course course, int width, int height)
 // A search range (a multiple of 16) that reaches the nearest floor of the course's camera.
 int rangeFor(const Course &course)
 {
-    const double nearest = floorDisparity(geometryOf(course), mountOf(course), course.camera.height - 1);
+    const double nearest = floorDisparity(geometryOf(course), mountOf(course.camera), course.camera.height - 1);
     return std::max(64, static_cast<int>(std::ceil((nearest + 8.0) / 16.0)) * 16);
 }
 
@@ -76,7 +73,7 @@ void timings(const Course &base, int width, int height)
 {
     const Course course = scaled(base, width, height);
     const FloorGeometry geometry = geometryOf(course);
-    const CameraMount truth = mountOf(course);
+    const CameraMount truth = mountOf(course.camera);
     const CameraMount start{truth.heightM * 1.2, truth.pitchDeg + 10.0};
     const int range = rangeFor(course);
     SadBlockMatcher sad = sadFor(range);
@@ -110,7 +107,7 @@ void timings(const Course &base, int width, int height)
 void accuracy(const Course &course)
 {
     const FloorGeometry geometry = geometryOf(course);
-    const CameraMount truth = mountOf(course);
+    const CameraMount truth = mountOf(course.camera);
     const CourseRenderer renderer(course);
     SadBlockMatcher sad = sadFor(rangeFor(course));
     std::vector<DisparityMap> maps;

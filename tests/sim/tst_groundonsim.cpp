@@ -33,8 +33,6 @@ struct CourseFrames {
     std::vector<DisparityMap> sad;     // the project's SAD matcher on each pair
 };
 
-CameraMount mountOf(const Course &course) { return {course.camera.heightM, course.camera.pitchDeg}; }
-
 } // namespace
 
 class TestGroundOnSim : public QObject
@@ -52,7 +50,7 @@ private slots:
             CourseFrames c;
             c.course = *course;
             const StereoCalibration calibration = courseCalibration(c.course);
-            c.geometry = {calibration.focalLength(), calibration.baseline(), calibration.principalPoint().y()};
+            c.geometry = floorGeometryOf(calibration, {c.course.camera.width, c.course.camera.height});
             const CourseRenderer renderer(c.course);
             MatcherParameters p = MatcherParameters::defaultsFor(MatcherKind::Sad);
             p.range.numDisparities = 128; // the nearest floor at 320x240 is at 86 px
@@ -102,7 +100,7 @@ private slots:
         for (const RenderedFrame &frame : c.frames) {
             DisparityMap truth;
             truth.pixels = frame.disparity;
-            const FloorProfile floor = floorProfile(c.geometry, mountOf(c.course), truth.height(), kTolerance);
+            const FloorProfile floor = floorProfile(c.geometry, mountOf(c.course.camera), truth.height(), kTolerance);
             const cv::Mat1b mask = floorMask(truth, floor);
             int floorPixels = 0, othersLabelled = 0, near = 0, nearLabelled = 0;
             for (int v = 0; v < truth.height(); ++v) {
@@ -120,7 +118,7 @@ private slots:
                         continue;
                     ++othersLabelled;
                     nearLabelled += d >= kNearDisparity ? 1 : 0;
-                    const double dFloor = floorDisparity(c.geometry, mountOf(c.course), v);
+                    const double dFloor = floorDisparity(c.geometry, mountOf(c.course.camera), v);
                     QVERIFY2(std::abs(d - dFloor) <= kTolerance + 1e-4,
                              qPrintable(QStringLiteral("pixel (%1, %2) at d = %3 labelled floor, floor at %4")
                                             .arg(u).arg(v).arg(d).arg(dFloor)));
@@ -158,7 +156,7 @@ private slots:
         QFETCH(double, heightShare);
         QFETCH(double, pitchDeg);
         const CourseFrames &c = m_courses.at(course.toStdString());
-        const CameraMount truth = mountOf(c.course);
+        const CameraMount truth = mountOf(c.course.camera);
         const CameraMount given{truth.heightM * (1.0 + heightShare), truth.pitchDeg + pitchDeg};
         GroundTracker tracker;
         int fittedFrames = 0;
