@@ -7,7 +7,7 @@ stereoavoid_add_module(stereo
         Rectifier.h Rectifier.cpp
         StereoProcessor.h StereoProcessor.cpp
         sad/SadBlockMatcher.h sad/SadBlockMatcher.cpp
-        sad/SadBlockBand.h sad/SadBlockKernel.h sad/SadBlockMatcherAvx2.cpp
+        sad/SadBlockBand.h sad/SadBlockKernel.h sad/SadBlockMatcherAvx2.cpp sad/SadBlockMatcherAvx512.cpp
     DEPENDS base disparity calibration
     PUBLIC opencv_core
     PRIVATE opencv_imgproc opencv_calib3d)

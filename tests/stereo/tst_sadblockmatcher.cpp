@@ -179,22 +179,26 @@ private slots:
         SadBlockMatcher matcher;
         QVERIFY(matcher.setParameters(p));
 
-        QVERIFY(matcher.compute(pair.left, pair.right));
-        const cv::Mat wide = matcher.fixedPointDisparity().clone();
-        const int wideBytes = matcher.lastRunVectorBytes();
-        matcher.setWideSimd(false);
-        QVERIFY(matcher.compute(pair.left, pair.right));
-        const cv::Mat baseline = matcher.fixedPointDisparity().clone();
-        const int baselineBytes = matcher.lastRunVectorBytes();
         matcher.setUseSimd(false);
         QVERIFY(matcher.compute(pair.left, pair.right));
         const cv::Mat scalar = matcher.fixedPointDisparity().clone();
         QCOMPARE(matcher.lastRunVectorBytes(), 0);
-        qInfo("vector kernels: %d and %d bytes", wideBytes, baselineBytes);
-
         QCOMPARE(scalar.type(), CV_16S);
-        QCOMPARE(cv::countNonZero(wide != scalar), 0);
-        QCOMPARE(cv::countNonZero(baseline != scalar), 0);
+
+        // Every vector width this machine has (AVX-512, AVX2, the baseline) against the scalar one.
+        matcher.setUseSimd(true);
+        QList<int> widths;
+        for (int limit : {64, 32, 16}) {
+            matcher.setMaxVectorBytes(limit);
+            QVERIFY(matcher.compute(pair.left, pair.right));
+            QVERIFY(matcher.lastRunVectorBytes() <= std::max(limit, 16));
+            if (widths.contains(matcher.lastRunVectorBytes()))
+                continue;
+            widths.append(matcher.lastRunVectorBytes());
+            QCOMPARE(cv::countNonZero(matcher.fixedPointDisparity() != scalar), 0);
+        }
+        QCOMPARE(widths.first(), SadBlockMatcher::widestVectorBytes());
+        qInfo("vector kernels: %s bytes", qPrintable(QString::number(widths.size()) + " widths, widest " + QString::number(widths.first())));
         QVERIFY(cv::countNonZero(scalar >= minDisparity * 16) > int(scalar.total() / 20)); // not trivially empty
     }
 

@@ -2,7 +2,8 @@
 
 // Internal to SadBlockMatcher: one band of rows to match, and the kernels that match it. The
 // vector kernel is compiled once per instruction set (SadBlockMatcher.cpp: the build's baseline,
-// SSE2 on x86-64; SadBlockMatcherAvx2.cpp: AVX2), so this header holds plain data only.
+// SSE2 on x86-64; SadBlockMatcherAvx2.cpp: AVX2; SadBlockMatcherAvx512.cpp: AVX-512), so this
+// header holds plain data only.
 #include "core/stereo/sad/SadBlockMatcher.h"
 
 #include <opencv2/core.hpp>
@@ -15,11 +16,10 @@ namespace stereoavoid {
 struct SadBlockMatcher::BandScratch {
     std::vector<std::int16_t> columnSums16, costs16, rightBest16;
     std::vector<std::int32_t> columnSums32, costs32, rightBest32;
-    std::vector<int> textureColumns, texture, bestIndex;
-    std::vector<short> rowDisparity;
+    std::vector<int> textureColumns, texture, bestIndex, candidates, rowMin, parabolaNumerator, parabolaDenominator;
 };
 
-// Disparities are handled in chunks of one vector of bytes (16 or 32), by index
+// Disparities are handled in chunks of one vector of bytes (16, 32 or 64), by index
 // k = maxDisparity - d, so that the right-image pixels of consecutive k are consecutive bytes, as
 // in StereoBM. Per column: the searched range [first, last], the chunks [chunkBegin, chunkEnd)
 // holding it, and the chunks [columnBegin, columnEnd) of its column sums that some block uses.
@@ -47,5 +47,7 @@ void matchSadBandBaseline(const SadBlockBand &band); // needs geometry->chunk ==
 int sadBaselineChunk();                              // 0 when the build has no vector unit
 void matchSadBandAvx2(const SadBlockBand &band);     // needs geometry->chunk == 32
 bool sadAvx2Built();
+void matchSadBandAvx512(const SadBlockBand &band);   // needs geometry->chunk == 64
+bool sadAvx512Built();
 
 } // namespace stereoavoid

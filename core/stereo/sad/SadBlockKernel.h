@@ -11,7 +11,9 @@
 #include <array>
 #include <bit>
 #include <climits>
+#include <cstdint>
 #include <cstdlib>
+#include <type_traits>
 
 namespace stereoavoid {
 namespace {
@@ -131,34 +133,58 @@ struct VectorKernel {
             for (int j = std::max(s.blockEnd, s.columnBegin); j < s.columnEnd; j += kChunk)
                 moveDown(j, n0, n1);
         }
-        return cv::v_reduce_min(best);
+        return minOfLanes(best);
     }
 
-    // The first and last index in [first, last] whose cost is <= threshold. Stops as soon as the
-    // answer is known: at the first hit when only that is wanted, or when the hits span more
-    // than 3 indices (not unique).
-    static void belowThreshold(const Cost *costs, int j0, int j1, int first, int last, int threshold, bool span,
-                               int &hitFirst, int &hitLast)
+    // The smallest lane; costs are never negative, so SSE4.1's unsigned minimum-with-position
+    // instruction (one step for eight lanes) gives it where the build has it.
+    [[gnu::always_inline]] static int minOfLanes(const cv::v_int16 &v)
     {
+#if CV_AVX512_SKX
+        const __m256i h = _mm256_min_epu16(_mm512_castsi512_si256(v.val), _mm512_extracti64x4_epi64(v.val, 1));
+        return _mm_cvtsi128_si32(_mm_minpos_epu16(_mm_min_epu16(_mm256_castsi256_si128(h), _mm256_extracti128_si256(h, 1)))) & 0xffff;
+#elif CV_AVX2
+        const __m128i q = _mm_min_epu16(_mm256_castsi256_si128(v.val), _mm256_extracti128_si256(v.val, 1));
+        return _mm_cvtsi128_si32(_mm_minpos_epu16(q)) & 0xffff;
+#else
+        return cv::v_reduce_min(v);
+#endif
+    }
+
+    // Bit i set when costs[j + i] <= threshold, for the kChunk lanes of the chunk at j.
+    [[gnu::always_inline]] static std::uint64_t lanesAtOrBelow(const Cost *costs, int j, short threshold)
+    {
+#if CV_AVX512_SKX
+        const __m512i t = _mm512_set1_epi16(threshold);
+        const std::uint64_t low = _mm512_cmple_epi16_mask(_mm512_loadu_si512(costs + j), t);
+        const std::uint64_t high = _mm512_cmple_epi16_mask(_mm512_loadu_si512(costs + j + kHalf), t);
+        return low | high << 32;
+#else
+        const cv::v_int16 t = cv::vx_setall_s16(threshold);
+        const cv::v_int16 a = cv::vx_load(costs + j) <= t, b = cv::vx_load(costs + j + kHalf) <= t;
+        return static_cast<std::uint64_t>(static_cast<unsigned>(cv::v_signmask(cv::v_pack(a, b))));
+#endif
+    }
+
+    // The first and last index in [first, last] whose cost is <= threshold (-1 for none); stops
+    // once the hits span more than 3 indices (not unique). Most chunks hold no hit at all.
+    [[gnu::always_inline]] static void hits(const Cost *costs, int j0, int j1, int first, int last, int threshold,
+                                            int &hitFirst, int &hitLast)
+    {
+        constexpr std::uint64_t chunkBits = kChunk == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kChunk) - 1u;
+        const short t = static_cast<short>(std::min(threshold, kMax));
         hitFirst = hitLast = -1;
-        const cv::v_int16 above = cv::vx_setall_s16(static_cast<short>(std::min(threshold, kMax - 1) + 1));
         for (int j = j0; j < j1; j += kChunk) {
-            const cv::v_int16 a = above > cv::vx_load(costs + j), b = above > cv::vx_load(costs + j + kHalf);
-            if (!cv::v_check_any(a | b))
-                continue;
-            unsigned bits = static_cast<unsigned>(cv::v_signmask(cv::v_pack(a, b)));
-            if (j < first)
-                bits &= ~((1u << (first - j)) - 1u);
-            if (j + kChunk - 1 > last)
-                bits &= (1u << (last - j + 1)) - 1u;
+            std::uint64_t bits = lanesAtOrBelow(costs, j, t);
             if (bits == 0)
                 continue;
-            if (hitFirst < 0) {
+            bits &= ~std::uint64_t(0) << std::clamp(first - j, 0, kChunk - 1);
+            bits &= chunkBits >> std::clamp(j + kChunk - 1 - last, 0, kChunk - 1);
+            if (bits == 0)
+                continue;
+            if (hitFirst < 0)
                 hitFirst = j + std::countr_zero(bits);
-                if (!span)
-                    return;
-            }
-            hitLast = j + std::bit_width(bits) - 1;
+            hitLast = j + 63 - std::countl_zero(bits);
             if (hitLast - hitFirst > 2)
                 return;
         }
@@ -210,18 +236,15 @@ struct ScalarKernel {
         return best;
     }
 
-    static void belowThreshold(const Cost *costs, int, int, int first, int last, int threshold, bool span,
-                               int &hitFirst, int &hitLast)
+    // As the vector kernel's, but stops once the hits span more than 3 indices (not unique).
+    static void hits(const Cost *costs, int, int, int first, int last, int threshold, int &hitFirst, int &hitLast)
     {
         hitFirst = hitLast = -1;
         for (int k = first; k <= last; ++k) {
             if (costs[k] > threshold)
                 continue;
-            if (hitFirst < 0) {
+            if (hitFirst < 0)
                 hitFirst = k;
-                if (!span)
-                    return;
-            }
             hitLast = k;
             if (hitLast - hitFirst > 2)
                 return;
@@ -230,78 +253,159 @@ struct ScalarKernel {
 };
 
 // One band of output rows, matched with Kernel.
+//
+// The left-right check asks whether the right pixel that pixel x lands on (at its best disparity
+// d) has its own best cost, over all left pixels that land on it, at a disparity within
+// disp12MaxDiff = m of d: pixel x + e at d + e, |e| <= m. Those candidates are part of what the
+// right pixel's best is taken over, so the check is that their smallest cost equals it. Only the
+// cost rows of the last 2m + 1 pixels are kept (a ring, in L1 for small m); each pixel's smallest
+// candidate is taken as soon as pixel x + m is costed, and compared after the row, when the right
+// image's best costs are final.
 template <class Kernel>
 void matchBand(const SadBlockBand &band)
 {
+    using Cost = typename Kernel::Cost;
+    // Everything the sweep reads, as plain locals: the per-pixel code then keeps them in registers
+    // instead of reloading them through references after every store.
     const SadBlockGeometry &g = *band.geometry;
     const cv::Mat &left = *band.left, &right = *band.right;
     cv::Mat &output = *band.output;
     SadBlockMatcher::BandScratch &s = *band.scratch;
     const int preFilterCap = band.preFilterCap, y0 = band.y0, y1 = band.y1;
-    using Cost = typename Kernel::Cost;
-    const int width = g.width, lanes = g.lanes, half = g.half, dmax = g.maxDisparity;
+    const int width = g.width, height = g.height, lanes = g.lanes, half = g.half, dmax = g.maxDisparity;
+    const int minDisparity = g.minDisparity, xFirst = g.xFirst, xLast = g.xLast;
+    const int textureThreshold = band.textureThreshold, uniquenessRatio = band.uniquenessRatio;
+    const int *const firstOf = g.first, *const lastOf = g.last, *const chunkBeginOf = g.chunkBegin,
+              *const chunkEndOf = g.chunkEnd, *const columnBeginOf = g.columnBegin, *const columnEndOf = g.columnEnd;
     const bool leftRight = band.disp12MaxDiff >= 0;
+    const int reach = leftRight ? std::min(band.disp12MaxDiff, dmax - minDisparity) : 0;
+    // A pixel's winner is searched kDecideLag pixels after its costs (see the sweep), so the ring
+    // holds the cost rows of that many more pixels.
+    constexpr int kDecideLag = 2;
+    const int ringMask = int(std::bit_ceil(unsigned(2 * reach + 1 + kDecideLag))) - 1; // a power of two: no division per pixel
 
     std::vector<Cost> &sumsVec = Kernel::columnSums(s);
     std::vector<Cost> &costsVec = Kernel::costs(s);
     std::vector<Cost> &rightVec = Kernel::rightBest(s);
     sumsVec.resize(std::size_t(width) * std::size_t(lanes));
-    costsVec.resize(std::size_t(leftRight ? width : 2) * std::size_t(lanes));
+    costsVec.resize(std::size_t(ringMask + 1) * std::size_t(lanes) + 1); // + 1: see decide
     rightVec.resize(std::size_t(width + lanes));
     s.textureColumns.assign(std::size_t(width), 0);
     s.texture.resize(std::size_t(width));
     s.bestIndex.resize(std::size_t(width));
-    s.rowDisparity.resize(std::size_t(width));
-    Cost *sums = sumsVec.data();
-    Cost *rightBest = rightVec.data();
-    int *textureColumns = s.textureColumns.data(), *texture = s.texture.data(), *bestIndex = s.bestIndex.data();
-    short *rowDisparity = s.rowDisparity.data();
-    const auto costRow = [&](int x) { return costsVec.data() + std::size_t(leftRight ? x : (x & 1)) * std::size_t(lanes); };
+    s.parabolaNumerator.resize(std::size_t(width));
+    s.parabolaDenominator.resize(std::size_t(width));
+    s.candidates.resize(std::size_t(width));
+    s.rowMin.resize(std::size_t(width));
+    Cost *const sums = sumsVec.data();
+    Cost *const costsBase = costsVec.data();
+    Cost *const rightBest = rightVec.data();
+    int *const textureColumns = s.textureColumns.data(), *const texture = s.texture.data();
+    int *const bestIndex = s.bestIndex.data(), *const candidateMin = s.candidates.data(), *const rowMin = s.rowMin.data();
+    int *const parabolaNumerator = s.parabolaNumerator.data(), *const parabolaDenominator = s.parabolaDenominator.data();
+    const auto costRow = [=](int x) { return costsBase + std::size_t(x & ringMask) * std::size_t(lanes); };
     // Right-image pixel of column c at index 0 (disparity dmax), in the padded right image.
     const int rightOffset = g.padLeft - dmax;
 
+    // Pixel p's smallest left-right candidate; the cost rows of p - reach .. p + reach are in the
+    // ring. Pixel p itself at its best is always one.
+    const auto gather = [=](int p) __attribute__((always_inline)) {
+        const int b = bestIndex[p];
+        if (b < 0)
+            return;
+        const int d = dmax - b;
+        int smallest = costRow(p)[b];
+        const int eLow = std::max(std::max(-reach, minDisparity - d), xFirst - p);
+        const int eHigh = std::min(std::min(reach, dmax - d), xLast - p);
+        for (int e = eLow; e <= eHigh; ++e) {
+            const int x2 = p + e, k2 = b - e;
+            if (k2 >= firstOf[x2] && k2 <= lastOf[x2])
+                smallest = std::min(smallest, int(costRow(x2)[k2]));
+        }
+        candidateMin[p] = smallest;
+    };
+
+    // The winner of pixel x (its costs in the ring), or bestIndex[x] = -1.
+    const auto decide = [=](int x, const Cost *costs, int minCost) __attribute__((always_inline)) {
+        bestIndex[x] = -1;
+        if (texture[x] < textureThreshold)
+            return;
+        const int first = firstOf[x], last = lastOf[x];
+        // Uniqueness as StereoBM: every cost more than one index away from the best must exceed
+        // best + best * ratio / 100; the hits at or below that span at most 3.
+        const bool unique = uniquenessRatio > 0;
+        const int threshold = minCost + minCost * uniquenessRatio / 100;
+        int hitFirst = -1, hitLast = -1;
+        Kernel::hits(costs, chunkBeginOf[x], chunkEndOf[x], first, last, threshold, hitFirst, hitLast);
+        if (hitFirst < 0)
+            return; // cannot happen: the best itself is a hit
+        int b = hitFirst;
+        if (unique) {
+            if (hitLast - hitFirst > 2)
+                return;
+            while (costs[b] != minCost) // ties go to the larger disparity (smaller index), as StereoBM
+                ++b;
+            if (hitFirst < b - 1 || hitLast > b + 1)
+                return;
+        }
+        // The parabola through the neighbours is fitted for the pixels that pass the left-right
+        // check only, after the row: a division per pixel, kept off the sweep.
+        const bool inner = b > first && b < last;
+        const int p = inner ? costs[b + 1] : 0, n = inner ? costs[b - 1] : 0;
+        bestIndex[x] = b;
+        parabolaNumerator[x] = p - n;
+        parabolaDenominator[x] = inner ? p + n - 2 * int(costs[b]) + std::abs(p - n) : 0;
+    };
+
     // Column sums and texture of the band's first row, summed over its block rows.
     for (int c = 0; c < width; ++c)
-        std::fill(sums + c * lanes + g.columnBegin[c], sums + c * lanes + g.columnEnd[c], Cost(0));
+        std::fill(sums + c * lanes + columnBeginOf[c], sums + c * lanes + columnEndOf[c], Cost(0));
     for (int y = y0 - half; y <= y0 + half; ++y) {
         const uchar *l = left.ptr<uchar>(y), *r = right.ptr<uchar>(y) + rightOffset;
         for (int c = 0; c < width; ++c) {
-            if (g.columnBegin[c] < g.columnEnd[c])
-                Kernel::addColumn(sums + c * lanes, r + c, l[c], g.columnBegin[c], g.columnEnd[c]);
+            if (columnBeginOf[c] < columnEndOf[c])
+                Kernel::addColumn(sums + c * lanes, r + c, l[c], columnBeginOf[c], columnEndOf[c]);
             textureColumns[c] += std::abs(int(l[c]) - preFilterCap);
         }
     }
 
     for (int y = y0; y < y1; ++y) {
-        const uchar *leftIn = left.ptr<uchar>(std::min(y + half, g.height - 1));
-        const uchar *leftOut = left.ptr<uchar>(std::max(y - half - 1, 0));
-        const uchar *rightIn = right.ptr<uchar>(std::min(y + half, g.height - 1)) + rightOffset;
-        const uchar *rightOut = right.ptr<uchar>(std::max(y - half - 1, 0)) + rightOffset;
+        const uchar *const leftIn = left.ptr<uchar>(std::min(y + half, height - 1));
+        const uchar *const leftOut = left.ptr<uchar>(std::max(y - half - 1, 0));
+        const uchar *const rightIn = right.ptr<uchar>(std::min(y + half, height - 1)) + rightOffset;
+        const uchar *const rightOut = right.ptr<uchar>(std::max(y - half - 1, 0)) + rightOffset;
         const bool update = y > y0;
 
         if (update) {
             for (int c = 0; c < width; ++c)
                 textureColumns[c] += std::abs(int(leftIn[c]) - preFilterCap) - std::abs(int(leftOut[c]) - preFilterCap);
         }
-        if (g.xFirst <= g.xLast) {
+        if (xFirst <= xLast) {
             int t = 0;
-            for (int c = g.xFirst - half; c <= g.xFirst + half; ++c)
+            for (int c = xFirst - half; c <= xFirst + half; ++c)
                 t += textureColumns[c];
-            texture[g.xFirst] = t;
-            for (int x = g.xFirst + 1; x <= g.xLast; ++x) {
+            texture[xFirst] = t;
+            for (int x = xFirst + 1; x <= xLast; ++x) {
                 t += textureColumns[x + half] - textureColumns[x - half - 1];
                 texture[x] = t;
             }
         }
         if (leftRight)
-            std::fill(rightVec.begin(), rightVec.end(), Cost(Kernel::kMax));
+            std::fill(rightBest, rightBest + width + lanes, Cost(Kernel::kMax));
 
         // Instantiated per (update, left-right) so that the kernel step inlines into the sweep.
-        const auto sweep = [&]<bool Update, bool LeftRight>() {
+        // Pixel x's winner, then the left-right candidates of the pixel whose neighbours are now
+        // all decided.
+        const auto finish = [=](int x) __attribute__((always_inline)) {
+            decide(x, costRow(x), rowMin[x]);
+            if (leftRight && x - reach >= xFirst)
+                gather(x - reach);
+        };
+        const auto sweep = [=]<bool Update, bool LeftRight>() {
             for (int c = 0; c < width; ++c) {
                 const int x = c - half; // the block centred here now has all its column sums
-                const bool searched = x >= g.xFirst && x <= g.xLast;
-                if (!searched && (!Update || g.columnBegin[c] >= g.columnEnd[c]))
+                const bool searched = x >= xFirst && x <= xLast;
+                if (!searched && (!Update || columnBeginOf[c] >= columnEndOf[c]))
                     continue;
                 Step<Cost> step;
                 step.sums = sums;
@@ -312,85 +416,54 @@ void matchBand(const SadBlockBand &band)
                 step.rightOut = rightOut + c;
                 step.leftIn = leftIn[c];
                 step.leftOut = leftOut[c];
-                step.columnBegin = g.columnBegin[c];
-                step.columnEnd = g.columnEnd[c];
+                step.columnBegin = columnBeginOf[c];
+                step.columnEnd = columnEndOf[c];
                 if (!searched) {
                     step.blockBegin = step.blockEnd = step.columnBegin;
                     Kernel::template advance<Update, LeftRight>(step);
                     continue;
                 }
                 Cost *costs = costRow(x);
-                const int first = g.first[x], last = g.last[x];
                 step.costs = costs;
-                step.previous = x > g.xFirst ? costRow(x - 1) : costs;
-                step.blockBegin = g.chunkBegin[x];
-                step.blockEnd = g.chunkEnd[x];
-                step.initEnd = x > g.xFirst ? g.chunkBegin[x - 1] : g.chunkEnd[x];
-                step.first = first;
-                step.last = last;
+                step.previous = x > xFirst ? costRow(x - 1) : costs;
+                step.blockBegin = chunkBeginOf[x];
+                step.blockEnd = chunkEndOf[x];
+                step.initEnd = x > xFirst ? chunkBeginOf[x - 1] : chunkEndOf[x];
+                step.first = firstOf[x];
+                step.last = lastOf[x];
                 step.rightBest = rightBest + x;
-                const int minCost = Kernel::template advance<Update, LeftRight>(step);
-                bestIndex[x] = -1;
-                if (texture[x] < band.textureThreshold)
-                    continue;
-
-                // Uniqueness as StereoBM: every cost more than one index away from the best must
-                // exceed best + best * ratio / 100; the hits at or below that span at most 3.
-                const bool unique = band.uniquenessRatio > 0;
-                const int threshold = unique ? minCost + minCost * band.uniquenessRatio / 100 : minCost;
-                int hitFirst = -1, hitLast = -1;
-                Kernel::belowThreshold(costs, g.chunkBegin[x], g.chunkEnd[x], first, last, threshold, unique, hitFirst,
-                                       hitLast);
-                if (hitFirst < 0)
-                    continue; // cannot happen: the best itself is a hit
-                int b = hitFirst;
-                if (unique) {
-                    if (hitLast - hitFirst > 2)
-                        continue;
-                    while (costs[b] != minCost) // ties go to the larger disparity (smaller index), as StereoBM
-                        ++b;
-                    if (hitFirst < b - 1 || hitLast > b + 1)
-                        continue;
-                }
-
-                // Parabola through the neighbours, StereoBM's fixed-point formula.
-                const int d = dmax - b;
-                int offset = 0;
-                if (b > first && b < last) {
-                    const int p = costs[b + 1], n = costs[b - 1];
-                    const int denominator = p + n - 2 * int(costs[b]) + std::abs(p - n);
-                    offset = denominator != 0 ? (p - n) * 256 / denominator : 0;
-                }
-                bestIndex[x] = b;
-                rowDisparity[x] = static_cast<short>((d * 256 + offset + 15) >> 4);
+                rowMin[x] = Kernel::template advance<Update, LeftRight>(step);
+                // A pixel's winner is searched kDecideLag pixels later, after the costs of the
+                // pixels between are issued: its chain of dependent steps then overlaps them.
+                if (x - kDecideLag >= xFirst)
+                    finish(x - kDecideLag);
             }
+            for (int x = std::max(xLast - kDecideLag + 1, xFirst); x <= xLast; ++x)
+                finish(x);
         };
         if (update)
             leftRight ? sweep.template operator()<true, true>() : sweep.template operator()<true, false>();
         else
             leftRight ? sweep.template operator()<false, true>() : sweep.template operator()<false, false>();
+        if (leftRight) {
+            for (int p = std::max(xLast - reach + 1, xFirst); p <= xLast; ++p)
+                gather(p);
+        }
 
         short *out = output.ptr<short>(y);
-        for (int x = g.xFirst; x <= g.xLast; ++x) {
+        for (int x = xFirst; x <= xLast; ++x) {
             const int b = bestIndex[x];
             if (b < 0)
                 continue;
-            if (leftRight) {
-                // The right pixel this one lands on must have its own best match (over the same
-                // costs) within disp12MaxDiff of ours.
-                const int d = dmax - b, target = rightBest[x + b];
-                bool consistent = false;
-                for (int d2 = std::max(g.minDisparity, d - band.disp12MaxDiff);
-                     d2 <= std::min(dmax, d + band.disp12MaxDiff) && !consistent; ++d2) {
-                    const int x2 = x - d + d2, k2 = dmax - d2;
-                    if (x2 < g.xFirst || x2 > g.xLast || k2 < g.first[x2] || k2 > g.last[x2])
-                        continue;
-                    consistent = costRow(x2)[k2] == target;
-                }
-                if (!consistent)
-                    continue;
-            }
-            out[x] = rowDisparity[x];
+            // The right pixel this one lands on must have its own best match (over the same
+            // costs) within disp12MaxDiff of ours.
+            if (leftRight && candidateMin[x] != rightBest[x + b])
+                continue;
+            // StereoBM's fixed-point parabola. In double, the quotient is exactly the integer one
+            // (|quotient| <= 256, far from rounding up to the next integer), and cheaper.
+            const int denominator = parabolaDenominator[x];
+            const int offset = denominator != 0 ? static_cast<int>(double(parabolaNumerator[x] * 256) / double(denominator)) : 0;
+            out[x] = static_cast<short>(((dmax - b) * 256 + offset + 15) >> 4);
         }
     }
 }

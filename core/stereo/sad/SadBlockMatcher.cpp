@@ -100,11 +100,21 @@ void prefilterNormalized(const cv::Mat &src, cv::Mat &dst, int size, int cap, st
     }
 }
 
-void toPixels(const cv::Mat &fixedPoint, int minDisparity, DisparityMap &map)
+// The widest kernel this CPU runs within limit bytes; the baseline's when nothing wider fits.
+int vectorBytesWithin(int limit)
+{
+    if (limit >= 64 && sadAvx512Built() && cv::checkHardwareSupport(CV_CPU_AVX512_SKX))
+        return 64;
+    if (limit >= 32 && sadAvx2Built() && cv::checkHardwareSupport(CV_CPU_AVX2))
+        return 32;
+    return sadBaselineChunk();
+}
+
+void toPixels(const cv::Mat &fixedPoint, int minDisparity, DisparityMap &map, int rowBegin, int rowEnd)
 {
     const short firstValid = static_cast<short>(minDisparity * 16);
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    for (int y = 0; y < fixedPoint.rows; ++y) {
+    for (int y = rowBegin; y < rowEnd; ++y) {
         const short *in = fixedPoint.ptr<short>(y);
         float *out = map.pixels.ptr<float>(y);
 #pragma omp simd
@@ -158,12 +168,14 @@ std::expected<void, std::string> SadBlockMatcher::setParameters(const MatcherPar
     return {};
 }
 
+int SadBlockMatcher::widestVectorBytes() { return vectorBytesWithin(64); }
+
 int SadBlockMatcher::blindColumns(const MatcherParameters &parameters, int width)
 {
     return std::clamp(std::max(parameters.range.minDisparity, 0) + parameters.blockSize / 2, 0, std::max(width, 0));
 }
 
-void SadBlockMatcher::prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, int padRight)
+void SadBlockMatcher::prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, int padRight, std::vector<int> &buffer)
 {
     const int cap = m_parameters.preFilterCap;
     out.create(grey.rows, padLeft + grey.cols + padRight, CV_8U);
@@ -176,7 +188,7 @@ void SadBlockMatcher::prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, 
     if (m_parameters.preFilterType == PreFilter::XSobel)
         prefilterXSobel(grey, inner, cap);
     else
-        prefilterNormalized(grey, inner, m_parameters.preFilterSize, cap, m_normalizeBuffer);
+        prefilterNormalized(grey, inner, m_parameters.preFilterSize, cap, buffer);
 }
 
 std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat &left, const cv::Mat &right)
@@ -185,12 +197,11 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
     if (auto valid = checkStereoPair(left, right, p.blockSize); !valid)
         return std::unexpected(valid.error());
 
-    // The kernel: AVX2 where the CPU has it, else the build's baseline vectors, else plain C++;
-    // 16-bit costs need 2 x cap x block^2 below SHRT_MAX.
+    // The kernel: the widest vectors the CPU has within the limit, else plain C++; 16-bit costs
+    // need 2 x cap x block^2 below SHRT_MAX.
     const int maxCost = 2 * p.preFilterCap * p.blockSize * p.blockSize;
     const bool vectors = m_useSimd && maxCost < SHRT_MAX;
-    const bool avx2 = vectors && m_wideSimd && sadAvx2Built() && cv::checkHardwareSupport(CV_CPU_AVX2);
-    m_lastRunVectorBytes = avx2 ? 32 : vectors ? sadBaselineChunk() : 0;
+    m_lastRunVectorBytes = vectors ? vectorBytesWithin(m_maxVectorBytes) : 0;
 
     SadBlockGeometry g;
     g.chunk = m_lastRunVectorBytes > 0 ? m_lastRunVectorBytes : 16;
@@ -238,8 +249,17 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
     g.columnBegin = m_columnBegin.data();
     g.columnEnd = m_columnEnd.data();
 
-    prefilter(asGrey(left, m_greyLeft), m_preLeft, 0, 0);
-    prefilter(asGrey(right, m_greyRight), m_preRight, g.padLeft, padRight);
+    // The two pre-filters, the fill and the conversion to pixels run on every thread as the
+    // matching does: left serial, they would cap the speed-up of a second core.
+    const cv::Mat &greyLeft = asGrey(left, m_greyLeft), &greyRight = asGrey(right, m_greyRight);
+    cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range &range) {
+        for (int i = range.start; i < range.end; ++i) {
+            if (i == 0)
+                prefilter(greyLeft, m_preLeft, 0, 0, m_normalizeBuffer);
+            else
+                prefilter(greyRight, m_preRight, g.padLeft, padRight, m_normalizeBufferRight);
+        }
+    }, 2);
 
     const short filtered = static_cast<short>((g.minDisparity - 1) * 16);
     m_fixedPoint.create(left.rows, left.cols, CV_16S);
@@ -252,7 +272,10 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
     if (m_bands.size() < std::size_t(bands))
         m_bands.resize(std::size_t(bands));
     if (rows > 0 && g.xFirst <= g.xLast) {
-        const auto match = avx2 ? &matchSadBandAvx2 : m_lastRunVectorBytes > 0 ? &matchSadBandBaseline : &matchSadBandScalar;
+        const auto match = m_lastRunVectorBytes == 0                      ? &matchSadBandScalar
+                           : m_lastRunVectorBytes == sadBaselineChunk() ? &matchSadBandBaseline
+                           : m_lastRunVectorBytes == 32                 ? &matchSadBandAvx2
+                                                                        : &matchSadBandAvx512;
         cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range &range) {
             for (int i = range.start; i < range.end; ++i) {
                 SadBlockBand band;
@@ -280,7 +303,9 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
     DisparityMap map;
     map.blindColumns = blindColumns(p, g.width);
     map.pixels.create(m_fixedPoint.rows, m_fixedPoint.cols);
-    toPixels(m_fixedPoint, g.minDisparity, map);
+    cv::parallel_for_(cv::Range(0, m_fixedPoint.rows), [&](const cv::Range &part) {
+        toPixels(m_fixedPoint, g.minDisparity, map, part.start, part.end);
+    }, 2);
     return map;
 }
 

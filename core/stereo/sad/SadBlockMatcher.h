@@ -35,14 +35,17 @@ public:
     const MatcherParameters &parameters() const { return m_parameters; }
 
     // The universal-intrinsics kernel (default) or the plain scalar one; all give the same
-    // output. The vector kernel is 256 bits wide (AVX2) where the CPU has it and wide vectors are
-    // allowed, else the build's baseline (128-bit SSE2 on x86-64). Costs that cannot fit 16 bits
+    // output. The vector kernel is the widest the CPU has, up to the limit: 64 bytes (AVX-512),
+    // 32 (AVX2), else the build's baseline (16, SSE2 on x86-64). Costs that cannot fit 16 bits
     // (2 x pre-filter cap x block size^2 >= 32767) always take the scalar kernel (32-bit sums).
     void setUseSimd(bool useSimd) { m_useSimd = useSimd; }
     bool usesSimd() const { return m_useSimd; }
-    void setWideSimd(bool wide) { m_wideSimd = wide; }
-    // Bytes per vector of the last compute's kernel: 32, 16, or 0 for the scalar one.
+    void setMaxVectorBytes(int bytes) { m_maxVectorBytes = bytes; }
+    int maxVectorBytes() const { return m_maxVectorBytes; }
+    // Bytes per vector of the last compute's kernel: 64, 32, 16, or 0 for the scalar one.
     int lastRunVectorBytes() const { return m_lastRunVectorBytes; }
+    // The widest vector this CPU and build allow (what compute takes with no limit set).
+    static int widestVectorBytes();
     // Row bands matched in parallel (0: one per OpenCV thread).
     void setBandCount(int bands) { m_bandCount = bands; }
 
@@ -62,16 +65,16 @@ public:
     struct BandScratch;
 
 private:
-    void prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, int padRight);
+    void prefilter(const cv::Mat &grey, cv::Mat &out, int padLeft, int padRight, std::vector<int> &buffer);
 
     MatcherParameters m_parameters;
     bool m_useSimd = true;
-    bool m_wideSimd = true;
+    int m_maxVectorBytes = 64;
     int m_lastRunVectorBytes = 0;
     int m_bandCount = 0;
     cv::Mat m_greyLeft, m_greyRight;
     cv::Mat m_preLeft, m_preRight; // pre-filtered; the right one padded so every block load is in bounds
-    std::vector<int> m_normalizeBuffer;
+    std::vector<int> m_normalizeBuffer, m_normalizeBufferRight;
     std::vector<BandScratch> m_bands;
     std::vector<int> m_firstIndex, m_lastIndex, m_chunkBegin, m_chunkEnd, m_columnBegin, m_columnEnd;
     cv::Mat m_fixedPoint;
