@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 using namespace stereoavoid;
@@ -63,12 +64,51 @@ std::vector<ImagePair> rectifiedScenes(const std::string &root)
     return frames;
 }
 
+// The core clock, from a chain of dependent adds (one per cycle on every x86-64 core of the last
+// decade); median of 5.
+double clockGHz()
+{
+    std::vector<double> ghz;
+    for (int run = 0; run < 5; ++run) {
+        const long long n = 200'000'000;
+        long long x = 0;
+        const auto start = Clock::now();
+        for (long long i = 0; i < n; ++i) {
+#if defined(__GNUC__) && defined(__x86_64__)
+            asm volatile("add $1, %0" : "+r"(x));
+#else
+            x += i;
+#endif
+        }
+        ghz.push_back(double(n) / (millisecondsSince(start) * 1e6));
+    }
+    return median(ghz);
+}
+
+// StereoBM's evaluations: every searched column (past its blind band) times every disparity.
+long long stereoBmEvaluations(const MatcherParameters &p, cv::Size size)
+{
+    const int half = p.blockSize / 2;
+    const int columns = std::max(size.width - half - (p.range.minDisparity + p.range.numDisparities - 1 + half), 0);
+    return (long long)columns * p.range.numDisparities * std::max(size.height - 2 * half, 0);
+}
+
 void speed(const std::vector<ImagePair> &scenes)
 {
-    std::printf("\nspeed: 5 rectified Bumblebee2 pairs, 256 disparities, block 15, %d threads, median ms per frame "
-                "over 60 frames (the two matchers alternate on each frame)\n",
-                cv::getNumThreads());
-    std::printf("%-10s %10s %10s %9s %12s %9s\n", "size", "StereoBM", "sad", "BM/sad", "sad scalar", "simd x");
+    const int threads = cv::getNumThreads();
+    const double ghz = clockGHz();
+    const int widest = SadBlockMatcher::widestVectorBytes();
+    // The machine's limit for this formulation, an estimate: per vector of 16-bit costs, the
+    // fewest vector operations a cost needs (two absolute differences of 3 operations each, 2 to
+    // widen, 1 subtraction and 1 addition for the column sum, 2 for the block sum, 1 minimum:
+    // 10), 4 vector operations per cycle, all cores at the measured clock.
+    const auto limit = [&](int vectorBytes) { return threads * ghz * 1e9 * 4.0 * (vectorBytes / 2) / 10.0; };
+    std::printf("\nspeed: 5 rectified Bumblebee2 pairs, 256 disparities, block 15, %d threads, CPU %s, clock %.2f GHz "
+                "(dependent adds)\nms per frame, median [25th-75th percentile] over 40 frames; StereoBM and ours "
+                "alternate on each frame, ratios are per frame\n",
+                threads, cpuModel().c_str(), ghz);
+    std::printf("%-9s %-20s %-20s %-18s %-20s %-18s %10s\n", "size", "StereoBM", std::to_string(widest).append(" B vectors").c_str(),
+                "BM/sad", widest > 32 ? "32 B (no AVX-512)" : "baseline", "BM/sad (32 B)", "scalar");
     const MatcherParameters p = withKind(MatcherKind::Sad, 256, 15);
     for (const cv::Size size : {cv::Size(640, 480), cv::Size(1024, 768)}) {
         std::vector<ImagePair> frames;
@@ -79,14 +119,16 @@ void speed(const std::vector<ImagePair> &scenes)
             frames.push_back(std::move(s));
         }
         auto bm = makeBareStereoBM(p);
-        SadBlockMatcher sad(p);
+        SadBlockMatcher sad(p), narrow(p);
+        narrow.setMaxVectorBytes(widest > 32 ? 32 : 16);
         cv::Mat out;
         for (const ImagePair &f : frames) { // warm-up: buffers allocated, caches and threads up
             bm->compute(f.left, f.right, out);
             (void)sad.compute(f.left, f.right);
+            (void)narrow.compute(f.left, f.right);
         }
-        std::vector<double> tBm, tSad, tScalar;
-        for (int i = 0; i < 60; ++i) {
+        std::vector<double> tBm, tSad, tNarrow, tScalar;
+        for (int i = 0; i < 40; ++i) {
             const ImagePair &f = frames[static_cast<std::size_t>(i) % frames.size()];
             auto start = Clock::now();
             bm->compute(f.left, f.right, out);
@@ -94,15 +136,31 @@ void speed(const std::vector<ImagePair> &scenes)
             start = Clock::now();
             (void)sad.compute(f.left, f.right);
             tSad.push_back(millisecondsSince(start));
+            start = Clock::now();
+            (void)narrow.compute(f.left, f.right);
+            tNarrow.push_back(millisecondsSince(start));
         }
-        sad.setUseSimd(false);
+        SadBlockMatcher scalar(p);
+        scalar.setUseSimd(false);
         for (int i = 0; i < 5; ++i) {
             const auto start = Clock::now();
-            (void)sad.compute(frames[static_cast<std::size_t>(i)].left, frames[static_cast<std::size_t>(i)].right);
+            (void)scalar.compute(frames[static_cast<std::size_t>(i)].left, frames[static_cast<std::size_t>(i)].right);
             tScalar.push_back(millisecondsSince(start));
         }
-        const double a = median(tBm), b = median(tSad), c = median(tScalar);
-        std::printf("%4dx%-5d %10.2f %10.2f %8.2fx %12.2f %8.2fx\n", size.width, size.height, a, b, a / b, c, c / b);
+        std::printf("%4dx%-4d %-20s %-20s %-18s %-20s %-18s %10.1f\n", size.width, size.height,
+                    formatSpread(spreadOf(tBm)).c_str(), formatSpread(spreadOf(tSad)).c_str(),
+                    formatSpread(spreadOf(ratiosOf(tBm, tSad))).c_str(), formatSpread(spreadOf(tNarrow)).c_str(),
+                    formatSpread(spreadOf(ratiosOf(tBm, tNarrow))).c_str(), median(tScalar));
+
+        // Evaluations per second, against the estimate of the limit.
+        const double ours = double(sad.lastRunEvaluations()), theirs = double(stereoBmEvaluations(p, size));
+        const double rateSad = ours / (median(tSad) * 1e-3), rateNarrow = ours / (median(tNarrow) * 1e-3);
+        const double rateBm = theirs / (median(tBm) * 1e-3);
+        std::printf("          evaluations per frame: ours %.1f M, StereoBM %.1f M (%.2fx); per second: StereoBM %.2f G, "
+                    "ours %.2f G (%.0f%% of the %d B limit %.1f G), 32 B %.2f G (%.0f%% of %.1f G)\n",
+                    ours * 1e-6, theirs * 1e-6, ours / theirs, rateBm * 1e-9, rateSad * 1e-9,
+                    100.0 * rateSad / limit(widest), widest, limit(widest) * 1e-9, rateNarrow * 1e-9,
+                    100.0 * rateNarrow / limit(32), limit(32) * 1e-9);
     }
 }
 

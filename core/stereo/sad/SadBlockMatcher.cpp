@@ -222,11 +222,13 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
         v->assign(w, 0);
     g.xFirst = g.width;
     g.xLast = -1;
+    long long perRow = 0;
     for (int x = g.half; x < g.width - g.half; ++x) {
         const int dHigh = std::min(g.maxDisparity, x - g.half);
         const int dLow = std::max(g.minDisparity, x + g.half - (g.width - 1));
         if (dLow > dHigh)
             continue;
+        perRow += dHigh - dLow + 1;
         g.xFirst = std::min(g.xFirst, x);
         g.xLast = x;
         m_firstIndex[std::size_t(x)] = g.maxDisparity - dHigh;
@@ -267,6 +269,7 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
 
     const int rowBegin = g.half, rowEnd = g.height - g.half;
     const int rows = rowEnd - rowBegin;
+    m_lastRunEvaluations = perRow * std::max(rows, 0);
     int bands = m_bandCount > 0 ? m_bandCount : std::max(cv::getNumThreads(), 1);
     bands = std::clamp(std::min(bands, rows / std::max(2 * p.blockSize, 1)), 1, 64);
     if (m_bands.size() < std::size_t(bands))

@@ -44,6 +44,8 @@ public:
     int maxVectorBytes() const { return m_maxVectorBytes; }
     // Bytes per vector of the last compute's kernel: 64, 32, 16, or 0 for the scalar one.
     int lastRunVectorBytes() const { return m_lastRunVectorBytes; }
+    // Block costs the last compute evaluated: (pixel, disparity) pairs searched.
+    long long lastRunEvaluations() const { return m_lastRunEvaluations; }
     // The widest vector this CPU and build allow (what compute takes with no limit set).
     static int widestVectorBytes();
     // Row bands matched in parallel (0: one per OpenCV thread).
@@ -71,6 +73,7 @@ private:
     bool m_useSimd = true;
     int m_maxVectorBytes = 64;
     int m_lastRunVectorBytes = 0;
+    long long m_lastRunEvaluations = 0;
     int m_bandCount = 0;
     cv::Mat m_greyLeft, m_greyRight;
     cv::Mat m_preLeft, m_preRight; // pre-filtered; the right one padded so every block load is in bounds
