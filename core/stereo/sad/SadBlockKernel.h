@@ -67,26 +67,78 @@ struct VectorKernel {
         }
     }
 
+    static constexpr bool kSteady = true;
+
+    // Chunk j of a column's sums moves down a row: the row entering the block adds its
+    // differences, the row leaving takes its own away (recomputed: cheaper than keeping a ring of
+    // rows in memory). n0, n1: the new sums.
+    template <bool Update>
+    [[gnu::always_inline]] static void columnStep(Cost *column, const uchar *rightIn, const uchar *rightOut,
+                                                  const cv::v_uint8 &li, const cv::v_uint8 &lo, int j, cv::v_int16 &n0,
+                                                  cv::v_int16 &n1)
+    {
+        if constexpr (Update) {
+            cv::v_uint16 i0, i1, o0, o1;
+            cv::v_expand(cv::v_absdiff(li, cv::vx_load(rightIn + j)), i0, i1);
+            cv::v_expand(cv::v_absdiff(lo, cv::vx_load(rightOut + j)), o0, o1);
+            n0 = cv::v_add_wrap(cv::vx_load(column + j), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i0, o0)));
+            n1 = cv::v_add_wrap(cv::vx_load(column + j + kHalf), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i1, o1)));
+            cv::v_store(column + j, n0);
+            cv::v_store(column + j + kHalf, n1);
+        } else {
+            n0 = cv::vx_load(column + j);
+            n1 = cv::vx_load(column + j + kHalf);
+        }
+    }
+
+    // The pixels [xBegin, xEnd] of the middle of a row, where each one and its column search the
+    // whole range in N full chunks: advance's steps, with each pixel's costs kept in registers for
+    // the next one's instead of read back from memory. done(x, smallest cost) after each pixel;
+    // costRow(x) as in matchBand, costRow(xBegin - 1) holding the costs to start from.
+    template <int N, bool Update, bool LeftRight, class CostRow, class Done>
+    [[gnu::always_inline]] static void advanceSteady(Cost *sums, int lanes, int half, const uchar *leftIn,
+                                                     const uchar *leftOut, const uchar *rightIn, const uchar *rightOut,
+                                                     Cost *rightBest, int xBegin, int xEnd, CostRow costRow, Done done)
+    {
+        cv::v_int16 a[N], b[N];
+        const Cost *start = costRow(xBegin - 1);
+        for (int k = 0; k < N; ++k) {
+            a[k] = cv::vx_load(start + k * kChunk);
+            b[k] = cv::vx_load(start + k * kChunk + kHalf);
+        }
+        for (int x = xBegin; x <= xEnd; ++x) {
+            const int c = x + half;
+            Cost *column = sums + c * lanes;
+            const Cost *out = sums + (c - 2 * half - 1) * lanes;
+            const cv::v_uint8 li = cv::vx_setall_u8(leftIn[c]), lo = cv::vx_setall_u8(leftOut[c]);
+            Cost *costs = costRow(x);
+            cv::v_int16 best = cv::vx_setall_s16(SHRT_MAX);
+            for (int k = 0; k < N; ++k) {
+                const int j = k * kChunk;
+                cv::v_int16 n0, n1;
+                columnStep<Update>(column, rightIn + c, rightOut + c, li, lo, j, n0, n1);
+                a[k] = cv::v_add_wrap(a[k], cv::v_sub_wrap(n0, cv::vx_load(out + j)));
+                b[k] = cv::v_add_wrap(b[k], cv::v_sub_wrap(n1, cv::vx_load(out + j + kHalf)));
+                cv::v_store(costs + j, a[k]);
+                cv::v_store(costs + j + kHalf, b[k]);
+                best = cv::v_min(best, cv::v_min(a[k], b[k]));
+                if constexpr (LeftRight) {
+                    Cost *r = rightBest + x + j;
+                    cv::v_store(r, cv::v_min(cv::vx_load(r), a[k]));
+                    cv::v_store(r + kHalf, cv::v_min(cv::vx_load(r + kHalf), b[k]));
+                }
+            }
+            done(x, minOfLanes(best));
+        }
+    }
+
     template <bool Update, bool LeftRight>
     [[gnu::always_inline]] static int advance(const Step<Cost> &s)
     {
         Cost *column = s.sums + s.c * s.lanes;
         const cv::v_uint8 li = cv::vx_setall_u8(s.leftIn), lo = cv::vx_setall_u8(s.leftOut);
-        // The row entering the block adds its differences, the row leaving takes its own away
-        // (recomputed: cheaper than keeping a ring of rows in memory).
         const auto moveDown = [&](int j, cv::v_int16 &n0, cv::v_int16 &n1) {
-            if constexpr (Update) {
-                cv::v_uint16 i0, i1, o0, o1;
-                cv::v_expand(cv::v_absdiff(li, cv::vx_load(s.rightIn + j)), i0, i1);
-                cv::v_expand(cv::v_absdiff(lo, cv::vx_load(s.rightOut + j)), o0, o1);
-                n0 = cv::v_add_wrap(cv::vx_load(column + j), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i0, o0)));
-                n1 = cv::v_add_wrap(cv::vx_load(column + j + kHalf), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i1, o1)));
-                cv::v_store(column + j, n0);
-                cv::v_store(column + j + kHalf, n1);
-            } else {
-                n0 = cv::vx_load(column + j);
-                n1 = cv::vx_load(column + j + kHalf);
-            }
+            columnStep<Update>(column, s.rightIn, s.rightOut, li, lo, j, n0, n1);
         };
         cv::v_int16 n0, n1;
         if constexpr (Update) {
@@ -197,6 +249,7 @@ struct VectorKernel {
 struct ScalarKernel {
     using Cost = std::int32_t;
     static constexpr int kMax = INT_MAX;
+    static constexpr bool kSteady = false; // no advanceSteady: the reference keeps one path
 
     static std::vector<Cost> &columnSums(SadBlockMatcher::BandScratch &s) { return s.columnSums32; }
     static std::vector<Cost> &costs(SadBlockMatcher::BandScratch &s) { return s.costs32; }
@@ -306,6 +359,20 @@ void matchBand(const SadBlockBand &band)
     const auto costRow = [=](int x) { return costsBase + std::size_t(x & ringMask) * std::size_t(lanes); };
     // Right-image pixel of column c at index 0 (disparity dmax), in the padded right image.
     const int rightOffset = g.padLeft - dmax;
+    // The middle of the row for advanceSteady: pixels (and the columns that complete their blocks)
+    // searching all of [0, lanes) in full chunks, from the second such pixel on. Empty if none.
+    int steadyBegin = width, steadyEnd = -1;
+    const int steadyChunks = g.chunk > 0 ? lanes / g.chunk : 0;
+    for (int x = xFirst; x <= xLast; ++x) {
+        const int c = x + half;
+        const bool full = firstOf[x] == 0 && lastOf[x] == lanes - 1 && columnBeginOf[c] == 0 && columnEndOf[c] == lanes;
+        if (full && steadyEnd < 0 && x > xFirst && firstOf[x - 1] == 0 && lastOf[x - 1] == lanes - 1)
+            steadyBegin = x;
+        if (full && steadyBegin <= x)
+            steadyEnd = x;
+        if (!full && steadyBegin <= x)
+            break;
+    }
 
     // Pixel p's smallest left-right candidate; the cost rows of p - reach .. p + reach are in the
     // ring. Pixel p itself at its best is always one.
@@ -401,9 +468,37 @@ void matchBand(const SadBlockBand &band)
             if (leftRight && x - reach >= xFirst)
                 gather(x - reach);
         };
+        // The middle of the row in one go, for the chunk counts it is built for.
+        const auto steady = [=]<bool Update, bool LeftRight>() -> bool {
+            if constexpr (Kernel::kSteady) {
+                const auto done = [=](int x, int minCost) __attribute__((always_inline)) {
+                    rowMin[x] = minCost;
+                    if (x - kDecideLag >= xFirst)
+                        finish(x - kDecideLag);
+                };
+                const auto run = [&]<int N>() {
+                    Kernel::template advanceSteady<N, Update, LeftRight>(sums, lanes, half, leftIn, leftOut, rightIn,
+                                                                         rightOut, rightBest, steadyBegin, steadyEnd,
+                                                                         costRow, done);
+                };
+                switch (steadyChunks) {
+                case 2: run.template operator()<2>(); return true;
+                case 4: run.template operator()<4>(); return true;
+                case 8: run.template operator()<8>(); return true;
+                default: return false;
+                }
+            }
+            return false;
+        };
         const auto sweep = [=]<bool Update, bool LeftRight>() {
             for (int c = 0; c < width; ++c) {
                 const int x = c - half; // the block centred here now has all its column sums
+                if constexpr (Kernel::kSteady) {
+                    if (x == steadyBegin && steady.template operator()<Update, LeftRight>()) {
+                        c = steadyEnd + half; // on from the pixel after
+                        continue;
+                    }
+                }
                 const bool searched = x >= xFirst && x <= xLast;
                 if (!searched && (!Update || columnBeginOf[c] >= columnEndOf[c]))
                     continue;
