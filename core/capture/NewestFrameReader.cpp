@@ -1,5 +1,6 @@
 #include "core/capture/NewestFrameReader.h"
 
+#include <chrono>
 #include <thread>
 
 namespace stereoavoid {
@@ -25,6 +26,9 @@ void NewestFrameReader::run(std::shared_ptr<Shared> shared, Read read, Release r
                 break;
         }
         auto frame = read();
+        const std::int64_t readAtUs = std::chrono::duration_cast<std::chrono::microseconds>(
+                                          std::chrono::system_clock::now().time_since_epoch())
+                                          .count();
         const std::lock_guard lock(shared->mutex);
         if (!frame) {
             shared->error = frame.error();
@@ -35,6 +39,7 @@ void NewestFrameReader::run(std::shared_ptr<Shared> shared, Read read, Release r
         if (shared->newest)
             ++shared->skipped;
         shared->newest = std::move(*frame);
+        shared->newestReadAtUs = readAtUs;
         shared->changed.notify_all();
     }
     release();
@@ -52,6 +57,7 @@ NewestFrameReader::Result NewestFrameReader::waitForNewest(std::chrono::millisec
     } else if (m_shared->newest) {
         result.kind = Result::Kind::Frame;
         result.frame = std::move(*m_shared->newest);
+        result.readAtUs = m_shared->newestReadAtUs;
         m_shared->newest.reset();
     } else if (m_shared->error) {
         result.kind = Result::Kind::Failed;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <expected>
 #include <functional>
 #include <memory>
@@ -18,6 +19,8 @@ namespace stereoavoid {
 // For devices whose read cannot be interrupted (OpenCV's V4L2 capture waits in select() for up to
 // 10 s): stop() returns at once; the thread finishes the read under way, calls `release` and ends
 // by itself, holding what it needs. Frames read while nobody waited are counted as skipped.
+// A frame's capture time is when its read returned, not when it was taken: the time it waited
+// here for the consumer is part of its latency.
 class NewestFrameReader
 {
 public:
@@ -29,7 +32,8 @@ public:
         enum class Kind { Frame, Timeout, Stopped, Failed };
         Kind kind = Kind::Timeout;
         cv::Mat frame;
-        std::string error; // for Failed
+        std::int64_t readAtUs = 0; // when the read returned: microseconds since the Unix epoch (system clock)
+        std::string error;         // for Failed
     };
 
     NewestFrameReader(Read read, Release release);
@@ -49,6 +53,7 @@ private:
         mutable std::mutex mutex;
         std::condition_variable changed;
         std::optional<cv::Mat> newest;
+        std::int64_t newestReadAtUs = 0;
         std::optional<std::string> error;
         bool stopping = false;
         long long read = 0;

@@ -24,6 +24,12 @@ bool PacedClock::waitAfter(std::chrono::microseconds gap)
     return !m_wake.wait_until(lock, m_next, [this] { return m_cancelled; });
 }
 
+std::chrono::steady_clock::time_point PacedClock::frameTime() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_next;
+}
+
 void PacedClock::cancel()
 {
     {

@@ -147,7 +147,10 @@ std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFromCamera(std
     case NewestFrameReader::Result::Kind::Failed:
         return std::unexpected(GrabError{GrabError::Kind::Failed, result.error});
     }
-    return split(result.frame);
+    auto pair = split(result.frame);
+    if (pair)
+        pair->timestampUs = result.readAtUs; // when it was read: its wait here is latency too
+    return pair;
 }
 
 std::expected<CapturedPair, GrabError> SideBySideVideoSource::grabFromFile()

@@ -17,12 +17,25 @@ namespace stereoavoid {
 
 namespace {
 
-double millisecondsSinceEpochUs(std::int64_t timestampUs)
+std::int64_t systemClockUs()
 {
-    const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
-                         std::chrono::system_clock::now().time_since_epoch())
-                         .count();
-    return double(now - timestampUs) / 1000.0;
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+double millisecondsBetween(std::int64_t fromUs, std::int64_t toUs)
+{
+    return double(toUs - fromUs) / 1000.0;
+}
+
+// The frame's work, without the source's wait that came before its arrival.
+double stageSumMs(const FrameReport &report)
+{
+    double sum = 0.0;
+    for (const auto &[stage, ms] : report.timingsMs)
+        if (stage != "wait")
+            sum += ms;
+    return sum;
 }
 
 constexpr std::chrono::milliseconds kGrabTimeout{500};
@@ -32,6 +45,7 @@ constexpr std::chrono::milliseconds kIdleWait{100};
 
 Pipeline::Pipeline(QObject *parent)
     : QObject(parent)
+    , m_clock(&systemClockUs)
 {
     qRegisterMetaType<PipelineResult>();
     qRegisterMetaType<SourceStatus>();
@@ -229,6 +243,16 @@ void Pipeline::captureLoop(std::stop_token stop)
             if (stop.stop_requested())
                 break;
         }
+        if (m_delivery == Delivery::EveryFrame) {
+            // Before the grab, not after: a frame taken now would wait behind the one in the
+            // mailbox as well as the one in progress, and its capture time would say so.
+            while (!stop.stop_requested() && !m_recorder.waitForRoom(kIdleWait)) {
+            }
+            while (!stop.stop_requested() && !m_frames.waitUntilEmpty(kIdleWait)) {
+            }
+            if (stop.stop_requested())
+                break;
+        }
         if (!waitingSince || m_paused)
             waitingSince = std::chrono::steady_clock::now(); // a pause is not the source's wait
         auto pair = source->grab(kGrabTimeout);
@@ -258,15 +282,7 @@ void Pipeline::captureLoop(std::stop_token stop)
         const long long skippedNow = source->framesSkipped();
         const long long skippedBefore = skippedNow - std::exchange(skipped, skippedNow);
         m_skippedFrames = skippedNow;
-        if (m_delivery == Delivery::EveryFrame) {
-            while (!stop.stop_requested() && !m_recorder.waitForRoom(kIdleWait)) {
-            }
-        }
         m_recorder.record(*pair, skippedBefore); // queued or counted as left out; never waits
-        if (m_delivery == Delivery::EveryFrame) {
-            while (!stop.stop_requested() && !m_frames.waitUntilEmpty(kIdleWait)) {
-            }
-        }
         std::shared_ptr<FrameSource> driven = source->robotDrive() ? source : nullptr;
         if (!m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow, std::move(driven)}))
             ++m_inFlight;
@@ -316,6 +332,7 @@ void Pipeline::processLoop(std::stop_token stop)
         auto job = m_frames.take(kIdleWait);
         if (!job || stop.stop_requested())
             continue;
+        const std::int64_t startedUs = m_clock();
         {
             const std::lock_guard lock(m_mutex);
             if (job->generation == m_generation)
@@ -330,11 +347,12 @@ void Pipeline::processLoop(std::stop_token stop)
             continue;
         }
         PipelineResult result;
-        result.measurements.waitMs = job->waitMs;
-        result.measurements.latencyMs = millisecondsSinceEpochUs(job->pair.timestampUs);
-        result.measurements.processed = ++m_processed;
-        countInto(result.measurements);
-        result.measurements.skippedFrames = job->skipped; // as of this frame, not of the newest
+        PipelineMeasurements &m = result.measurements;
+        m.waitMs = job->waitMs;
+        m.stagesMs = stageSumMs(frame->report);
+        m.processed = ++m_processed;
+        countInto(m);
+        m.skippedFrames = job->skipped; // as of this frame, not of the newest
         frame->report.timingsMs.insert(frame->report.timingsMs.begin(), {"wait", job->waitMs});
         result.frame = std::move(*frame);
         {
@@ -342,7 +360,10 @@ void Pipeline::processLoop(std::stop_token stop)
             if (job->generation == m_generation)
                 m_lastFrame = result.frame;
         }
-        publish(std::move(result), job->generation);
+        const std::int64_t processedUs = m_clock();
+        m.queuedMs = millisecondsBetween(job->pair.timestampUs, startedUs);
+        m.processingMs = millisecondsBetween(startedUs, processedUs);
+        publish(std::move(result), job->generation, processedUs);
         --m_inFlight;
     }
 }
@@ -464,7 +485,7 @@ void Pipeline::deliverMessages()
     }
 }
 
-void Pipeline::publish(PipelineResult result, std::uint64_t generation)
+void Pipeline::publish(PipelineResult result, std::uint64_t generation, std::int64_t processedUs)
 {
     // Every frame when asked for; while paused too, so that a stepped frame's result is never
     // replaced (by its re-decision or re-match) before the owner has it.
@@ -472,7 +493,7 @@ void Pipeline::publish(PipelineResult result, std::uint64_t generation)
         while (m_running && !m_results.waitUntilEmpty(kIdleWait)) {
         }
     }
-    m_results.put(StampedResult{std::move(result), generation});
+    m_results.put(StampedResult{std::move(result), generation, processedUs});
     if (!m_deliveryPending.exchange(true))
         QMetaObject::invokeMethod(this, &Pipeline::deliver, Qt::QueuedConnection);
 }
@@ -483,7 +504,14 @@ void Pipeline::deliver()
     auto stamped = m_results.tryTake();
     if (!stamped || stamped->generation != m_generation)
         return; // nothing, or of a run that stopped or a source that was replaced
-    stamped->result.measurements.droppedResults = m_results.dropped();
+    PipelineMeasurements &m = stamped->result.measurements;
+    m.droppedResults = m_results.dropped();
+    if (!stamped->result.decisionOnly) {
+        // Timed here, as it leaves: a busy owner's thread is part of the latency too.
+        const std::int64_t deliveredUs = m_clock();
+        m.deliveryMs = millisecondsBetween(stamped->processedUs, deliveredUs);
+        m.latencyMs = millisecondsBetween(stamped->result.frame.captureTimestampUs, deliveredUs);
+    }
     emit resultReady(stamped->result);
 }
 

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,7 +27,13 @@ struct PipelineMeasurements {
     // the source reading it out (FrameSource does not report those apart). The work that
     // follows is in the frame's timings (rectify, match, decide).
     double waitMs = 0.0;
-    double latencyMs = 0.0;       // capture timestamp to result
+    // A fresh frame's way from its arrival (its capture timestamp) to resultReady, on the
+    // pipeline's clock: latencyMs = queuedMs + processingMs + deliveryMs. Zero for a re-decision.
+    double queuedMs = 0.0;     // arrival to the start of its processing: behind the frame in progress, if any
+    double processingMs = 0.0; // on the processing thread: its stages and the work between them
+    double stagesMs = 0.0;     // the sum of its stage timings (all of timingsMs but the source's "wait")
+    double deliveryMs = 0.0;   // processed to resultReady: the hand-over to the owner's thread
+    double latencyMs = 0.0;    // capture timestamp to resultReady
     long long processed = 0;      // frames that became results
     long long droppedFrames = 0;  // captured, replaced by a newer one before processing
     long long droppedResults = 0; // results replaced before the consumer took them
@@ -43,7 +50,9 @@ struct PipelineResult {
 
 // Capture on one thread, processing (rectify, match, statistics, decisions) on another, results
 // to the owner's thread as values. The latest item wins at every stage: a stage holds at most one
-// pending item and counts what it drops. Settings are complete values applied between frames;
+// pending item and counts what it drops, so that a frame waits for the one in progress at most
+// and its result leaves within its own processing time and one frame interval of its arrival
+// (docs/architecture.md, "Threads"). Settings are complete values applied between frames;
 // a change of decision parameters alone re-decides the last map at once. Once stop() or
 // setSource() (called on the owner's thread) has returned, nothing of the old run or source
 // reaches the owner: no result, no error, no end, and no status of an old source.
@@ -66,11 +75,16 @@ public:
 
     // LatestWins (live use): stale frames and results are dropped so that what is shown is the
     // newest. EveryFrame (offline runs over files): capture waits for processing and processing
-    // for delivery, so that every frame becomes a result.
+    // for delivery, so that every frame becomes a result; the source is asked for a frame only
+    // when processing has room for it, so that a frame waits behind the one in progress alone.
     enum class Delivery { LatestWins, EveryFrame };
     void setDelivery(Delivery delivery) { m_delivery = delivery; }
     // Capture ends (sourceEnded) after this many frames; < 0: no limit.
     void setFrameLimit(long long frames) { m_frameLimit = frames; }
+    // Microseconds since the Unix epoch on the capture timestamps' clock (the system clock), read
+    // on every thread to time a frame's way (PipelineMeasurements); tests set the time. Before start().
+    using Clock = std::function<std::int64_t()>;
+    void setClock(Clock clock) { m_clock = std::move(clock); }
 
     // Raw pairs, as captured, into a session folder (see SessionRecorder), written on the
     // recorder's thread: capture never waits for it (EveryFrame: it waits for room in its queue,
@@ -123,6 +137,7 @@ private:
     struct StampedResult {
         PipelineResult result;
         std::uint64_t generation = 0;
+        std::int64_t processedUs = 0; // on m_clock, for a fresh frame's delivery time
     };
     // A signal other than a result, waiting for the owner's thread; kept in order.
     struct Message {
@@ -138,7 +153,7 @@ private:
     void stopCapture();
     void startCapture();
     void beginGeneration();
-    void publish(PipelineResult result, std::uint64_t generation);
+    void publish(PipelineResult result, std::uint64_t generation, std::int64_t processedUs = 0);
     void post(Message message);
     void notify(Message::Kind kind, const QString &text, std::uint64_t generation);
     void announceStatus(const SourceStatus &status, std::uint64_t sourceGeneration);
@@ -147,6 +162,7 @@ private:
     void countInto(PipelineMeasurements &measurements) const;
     void drive(const Job &job, Direction suggestion);
 
+    Clock m_clock;
     mutable std::mutex m_mutex; // guards the fields below it that are shared across threads
     Settings m_settings;
     std::optional<StereoCalibration> m_calibration;

@@ -1,10 +1,13 @@
 // A device read on its own thread: the consumer gets the newest frame and the count of those it
-// missed, and stopping never waits for a read that blocks (a V4L2 camera that has gone quiet).
+// missed, and stopping never waits for a read that blocks (a V4L2 camera that has gone quiet); a
+// frame's time is its read's.
 #include "core/capture/NewestFrameReader.h"
 
 #include <QTest>
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -98,6 +101,27 @@ private slots:
         QCOMPARE(reader.framesSkipped(), 2LL);
         reader.stop();
         device->permit(1); // lets the thread end
+        QTRY_VERIFY(device->released());
+    }
+
+    void aFrameIsTimedWhenReadNotWhenTaken()
+    {
+        const auto systemUs = [] {
+            return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
+        };
+        auto device = std::make_shared<HeldDevice>();
+        NewestFrameReader reader(device->read(), device->release());
+        const std::int64_t beforeRead = systemUs();
+        device->permit(1);
+        QTRY_COMPARE(reader.framesRead(), 1LL);
+        const std::int64_t beforeTaken = systemUs(); // the frame has waited here since its read
+        const NewestFrameReader::Result result = reader.waitForNewest(std::chrono::seconds(5));
+        QCOMPARE(result.kind, NewestFrameReader::Result::Kind::Frame);
+        QVERIFY(result.readAtUs >= beforeRead);
+        QVERIFY(result.readAtUs <= beforeTaken);
+        reader.stop();
+        device->permit(1);
         QTRY_VERIFY(device->released());
     }
 

@@ -1,11 +1,13 @@
 // The threaded pipeline: order, dropping stale frames, live parameters, control, bounded stop,
 // nothing delivered of a stopped run or a replaced source, stepped frames kept, stage timings,
-// recording beside capture, the camera's skipped frames.
+// recording beside capture, the camera's skipped frames, a frame's wait and latency on a clock the
+// test sets.
 #include "core/pipeline/Pipeline.h"
 
 #include "core/capture/ReplaySource.h"
 
 #include <QDeadlineTimer>
+#include <QScopeGuard>
 #include <QElapsedTimer>
 #include <QDir>
 #include <QFile>
@@ -15,9 +17,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
 #include <future>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -25,6 +30,65 @@
 using namespace stereoavoid;
 
 namespace {
+
+// The pipeline's clock, and a camera's, at the time the test sets (microseconds since the epoch).
+class FakeClock
+{
+public:
+    void setMs(std::int64_t ms) { m_us = ms * 1000; }
+    std::function<std::int64_t()> function()
+    {
+        return [this] { return m_us.load(); };
+    }
+
+private:
+    std::atomic<std::int64_t> m_us{0};
+};
+
+// A robot whose every drive() waits for the test's permit: the frame whose suggestion it carries
+// stays in processing for as long as the test wants. Records the frames it was driven by.
+class HeldRobot : public RobotDrive
+{
+public:
+    void drive(const DriveCommand &command) override
+    {
+        std::unique_lock lock(m_mutex);
+        m_driven.push_back(command.sequence);
+        m_changed.wait(lock, [this] { return m_open || m_permits > 0; });
+        if (!m_open)
+            --m_permits;
+    }
+    void resetRobot() override {}
+    void permit(int drives = 1)
+    {
+        {
+            const std::lock_guard lock(m_mutex);
+            m_permits += drives;
+        }
+        m_changed.notify_all();
+    }
+    // No more waiting: a test that ends (or fails) early never leaves the processing thread held.
+    void open()
+    {
+        {
+            const std::lock_guard lock(m_mutex);
+            m_open = true;
+        }
+        m_changed.notify_all();
+    }
+    std::vector<long long> driven() const
+    {
+        const std::lock_guard lock(m_mutex);
+        return m_driven;
+    }
+
+private:
+    mutable std::mutex m_mutex;
+    std::condition_variable m_changed;
+    std::vector<long long> m_driven;
+    int m_permits = 0;
+    bool m_open = false;
+};
 
 // A textured plane at 20 px disparity: right(x) = left(x + 20).
 std::pair<cv::Mat1b, cv::Mat1b> planeAt20(cv::Size size)
@@ -67,6 +131,12 @@ public:
     }
     // Grabs begun: when grab k has begun, the capture thread has handed on every frame before it.
     int grabs() const { return m_grabs; }
+    // Frames stamped with this clock, as a camera with its own does; else FrameSource stamps them.
+    void setClock(std::function<std::int64_t()> clock) { m_clock = std::move(clock); }
+    int stamped() const { return m_stamped; }
+    // Closes the loop with this robot: each frame's suggestion drives it.
+    void setRobot(std::shared_ptr<RobotDrive> robot) { m_robot = std::move(robot); }
+    RobotDrive *robotDrive() override { return m_robot.get(); }
 
 protected:
     std::expected<void, std::string> openDevice() override
@@ -108,6 +178,10 @@ protected:
         pair.right = m_right.clone();
         pair.origin = m_name + "#" + std::to_string(m_served++);
         m_skipped += m_skipsPerFrame;
+        if (m_clock) {
+            pair.timestampUs = m_clock();
+            ++m_stamped;
+        }
         return pair;
     }
 
@@ -135,6 +209,9 @@ private:
     std::condition_variable m_wake;
     bool m_closed = false;
     int m_released = 0;
+    std::function<std::int64_t()> m_clock;
+    std::atomic<int> m_stamped{0};
+    std::shared_ptr<RobotDrive> m_robot;
 };
 
 using Step = ScriptedSource::Step;
@@ -380,8 +457,8 @@ private slots:
         pipeline.setSource(std::move(source));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         pipeline.start();
-        // The fourth grab begun: the third frame was handed on, so the second went to processing.
-        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 4; }));
+        // The third grab begun: the second frame went to processing, so the first's result was made.
+        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 3; }));
         pipeline.stop();
         QCoreApplication::sendPostedEvents();
         QCOMPARE(results.count(), 0);
@@ -402,7 +479,7 @@ private slots:
         pipeline.setSource(std::move(source));
         QSignalSpy results(&pipeline, &Pipeline::resultReady);
         pipeline.start();
-        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 4; })); // A's results wait for the owner
+        QVERIFY(waitWithoutEvents([&] { return raw->grabs() >= 3; })); // A's result waits for the owner
         pipeline.setSource(std::make_unique<ScriptedSource>("B", frames(0), Step::Frame));
         QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 2, 10000);
         for (qsizetype i = 0; i < results.count(); ++i)
@@ -543,6 +620,95 @@ private slots:
                 QVERIFY2(timing(report, stage) >= 0.0, stage);
         }
         pipeline.stop();
+    }
+
+    void aFrameArrivingDuringProcessingWaitsForThatFrameAlone()
+    {
+        FakeClock clock;
+        clock.setMs(10);
+        auto robot = std::make_shared<HeldRobot>();
+        Pipeline pipeline;
+        const auto unhold = qScopeGuard([&] { robot->open(); }); // before the pipeline stops
+        pipeline.setClock(clock.function());
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("camera", frames(0), Step::Hold);
+        source->setClock(clock.function());
+        source->setRobot(robot);
+        ScriptedSource *camera = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        camera->release(); // frame 0 arrives at 10 ms and is taken at once
+        QVERIFY(waitWithoutEvents([&] { return robot->driven().size() == 1; }));
+        // Frames 1, 2 and 3 arrive at 20, 30 and 40 ms while frame 0 is in progress.
+        for (int i = 1; i <= 3; ++i) {
+            clock.setMs(10 + 10 * i);
+            camera->release();
+            QVERIFY(waitWithoutEvents([&] { return camera->grabs() >= i + 2; })); // frame i handed on
+        }
+        clock.setMs(45);
+        robot->permit(); // frame 0 is done at 45 ms
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 10000);
+        QVERIFY(waitWithoutEvents([&] { return robot->driven().size() == 2; }));
+        QVERIFY(robot->driven() == (std::vector<long long>{0, 3})); // the newest, never 1 or 2
+        clock.setMs(60);
+        robot->permit();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 2, 10000);
+
+        const PipelineMeasurements first = resultAt(results, 0).measurements;
+        QCOMPARE(first.queuedMs, 0.0);
+        QCOMPARE(first.processingMs, 35.0);
+        QCOMPARE(first.deliveryMs, 0.0);
+        QCOMPARE(first.latencyMs, 35.0);
+
+        const PipelineResult newest = resultAt(results, 1);
+        const PipelineMeasurements &m = newest.measurements;
+        QCOMPARE(newest.frame.report.frame, 3LL);
+        QCOMPARE(m.droppedFrames, 2LL); // frames 1 and 2, replaced while they waited
+        QCOMPARE(m.queuedMs, 5.0);      // from its arrival to frame 0's end: less than a frame interval
+        QCOMPARE(m.processingMs, 15.0);
+        QCOMPARE(m.latencyMs, 20.0);
+        QCOMPARE(m.queuedMs + m.processingMs + m.deliveryMs, m.latencyMs);
+        double stages = 0.0;
+        for (const char *stage : {"rectify", "match", "decide"}) {
+            QVERIFY2(timing(newest.frame.report, stage) >= 0.0, stage);
+            stages += timing(newest.frame.report, stage);
+        }
+        QVERIFY(m.stagesMs > 0.0);
+        QCOMPARE(m.stagesMs, stages); // the source's wait is not one of the frame's stages
+    }
+
+    void everyFrameAsksForAFrameOnlyWhenProcessingHasRoomForIt()
+    {
+        FakeClock clock;
+        clock.setMs(10);
+        auto robot = std::make_shared<HeldRobot>();
+        Pipeline pipeline;
+        const auto unhold = qScopeGuard([&] { robot->open(); });
+        pipeline.setClock(clock.function());
+        pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("files", frames(0), Step::Frame);
+        source->setClock(clock.function());
+        source->setRobot(robot);
+        ScriptedSource *files = source.get();
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        // Frame 0 in progress, frame 1 taken from the source at 10 ms to wait for it; no frame 2 yet.
+        QVERIFY(waitWithoutEvents([&] { return robot->driven().size() == 1 && files->stamped() >= 2; }));
+        clock.setMs(50);
+        robot->permit(); // frame 0 done at 50 ms: frame 1 is taken, and only now frame 2 is read
+        QVERIFY(waitWithoutEvents([&] { return robot->driven().size() == 2 && files->stamped() >= 3; }));
+        clock.setMs(90);
+        robot->permit(2);
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 3, 10000);
+        for (qsizetype i = 0; i < 3; ++i)
+            QCOMPARE(resultAt(results, i).frame.report.frame, static_cast<long long>(i));
+        QCOMPARE(resultAt(results, 0).measurements.queuedMs, 0.0);
+        QCOMPARE(resultAt(results, 1).measurements.queuedMs, 40.0); // behind frame 0 alone
+        QCOMPARE(resultAt(results, 2).measurements.queuedMs, 40.0); // behind frame 1 alone
+        QCOMPARE(resultAt(results, 2).measurements.droppedFrames, 0LL);
     }
 
     void aSlowRecordingNeverHoldsUpCapture()
