@@ -334,7 +334,7 @@ void matchBand(const SadBlockBand &band)
     const int reach = leftRight ? std::min(band.disp12MaxDiff, dmax - minDisparity) : 0;
     // A pixel's winner is searched kDecideLag pixels after its costs (see the sweep), so the ring
     // holds the cost rows of that many more pixels.
-    constexpr int kDecideLag = 2;
+    constexpr int kDecideLag = 4;
     const int ringMask = int(std::bit_ceil(unsigned(2 * reach + 1 + kDecideLag))) - 1; // a power of two: no division per pixel
 
     std::vector<Cost> &sumsVec = Kernel::columnSums(s);
