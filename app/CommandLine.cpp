@@ -10,6 +10,7 @@
 #include <QCommandLineOption>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -23,7 +24,9 @@ QString valueName(const ParameterSpec &spec)
     switch (spec.kind) {
     case ParameterKind::Integer: return QStringLiteral("N");
     case ParameterKind::Real: return QStringLiteral("X");
-    case ParameterKind::Choice: return QStringLiteral("NAME");
+    case ParameterKind::Choice: // a choice among numbers (--downscale 1|2|4) is a number
+        return std::isdigit(static_cast<unsigned char>(spec.choices.front().front())) ? QStringLiteral("N")
+                                                                                      : QStringLiteral("NAME");
     case ParameterKind::Fractions: return QStringLiteral("TOP,BOTTOM");
     }
     return QStringLiteral("VALUE");
@@ -354,6 +357,9 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (o.thresholdMetres && o.disparityFile)
         return usage(QStringLiteral("--threshold in metres needs a calibration to become pixels; a map given with "
                                     "--disparity has none"));
+    if (o.disparityFile && given("downscale") && o.settings.downscale != 1)
+        return usage(QStringLiteral("--downscale reduces stereo pairs before matching; a map given with --disparity "
+                                    "is decided on at its own size"));
 
     for (const QString &value : m_parser.values(QStringLiteral("sweep"))) {
         auto axis = parseSweepAxis(value.toStdString());

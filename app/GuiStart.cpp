@@ -113,7 +113,8 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
         if (!window.calibration())
             return std::unexpected(StartFailure{ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"});
         Settings s = window.settings();
-        s.decision.threshold = window.calibration()->disparityAt(*options.thresholdMetres);
+        // In pixels at the processed resolution: the focal length scales with the image.
+        s.decision.threshold = window.calibration()->disparityAt(*options.thresholdMetres) / s.downscale;
         if (auto reachable = checkReachable(s, 0); !reachable)
             return std::unexpected(StartFailure{ExitBadUsage, reachable.error()});
         window.applySettings(s);

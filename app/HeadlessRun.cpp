@@ -160,8 +160,9 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
         auto read = readCalibration(calibrationFile);
         if (!read)
             return fail(badInput(read.error()));
+        // In pixels at the processed resolution: the focal length scales with the image.
         if (options.thresholdMetres)
-            settings.decision.threshold = read->disparityAt(*options.thresholdMetres);
+            settings.decision.threshold = read->disparityAt(*options.thresholdMetres) / settings.downscale;
         calibration = std::move(*read);
     } else if (options.thresholdMetres) {
         return fail(Failure{ExitBadUsage, QStringLiteral("--threshold in metres needs a calibration (--calibration) "

@@ -150,7 +150,7 @@ void MainWindow::buildViews()
             m_cursor = pixel;
             m_referenceView->setCursorPosition(pixel);
             m_disparityView->setCursorPosition(pixel);
-            m_readouts->showCursor(m_shown, m_cursor, m_calibration);
+            m_readouts->showCursor(m_shown, m_cursor, m_shown ? m_shown->frame.report.calibration : m_calibration);
         });
     }
 }
@@ -304,6 +304,7 @@ void MainWindow::applySettings(const Settings &settings)
         m_parameters->setSettings(settings);
     m_colorBar->setRange(settings.matcher.range.minDisparity, settings.matcher.range.maxDisparity());
     m_colorBar->setThreshold(settings.decision.threshold);
+    updateDepthScale();
     m_timeline->setSelectedMethod(settings.decision.method);
     if (m_link.state().sequence < 0)
         m_link.setMethod(settings.decision.method); // with a frame, the re-decided one switches it
@@ -341,12 +342,18 @@ void MainWindow::useCalibration(std::optional<StereoCalibration> calibration, co
     m_calibration = calibration;
     m_pipeline.setCalibration(calibration);
     m_parameters->setCalibration(calibration);
-    if (calibration)
-        m_colorBar->setDepthScale(calibration->focalLength() * calibration->baseline());
-    else
-        m_colorBar->setDepthScale(std::nullopt);
+    updateDepthScale();
     if (!origin.isEmpty())
         statusBar()->showMessage(tr("calibration: %1").arg(origin), 8000);
+}
+
+void MainWindow::updateDepthScale()
+{
+    // Disparities are in pixels at the processed size: f there is the camera's f / downscale.
+    if (m_calibration)
+        m_colorBar->setDepthScale(m_calibration->focalLength() * m_calibration->baseline() / m_settings.downscale);
+    else
+        m_colorBar->setDepthScale(std::nullopt);
 }
 
 bool MainWindow::loadCalibration(const QString &path)
@@ -505,7 +512,9 @@ void MainWindow::render()
     const FrameReport &report = frame.report;
 
     const DisparityColorizer colorizer(m_settings.matcher.range.minDisparity, m_settings.matcher.range.maxDisparity());
-    const QImage reference = toQImage(frame.reference);
+    // The full-size rectified image (in colour when the camera's is); the map and the windows are
+    // drawn over it at the processed size, scaled to it.
+    const QImage reference = toQImage(frame.view.empty() ? frame.reference : frame.view.image());
     m_views->setImageSize(reference.size());
     m_referenceView->setFrame(reference, report);
     m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
@@ -534,10 +543,11 @@ void MainWindow::render()
 
     m_readouts->showMetrics(result);
     if (m_teleopView && m_teleopView->isVisible())
-        updateTeleopView(result, reference);
+        updateTeleopView(result, toQImage(frame.reference));
     m_shown = result;
     ++m_framesShown;
-    m_readouts->showCursor(m_shown, m_cursor, m_calibration);
+    // The frame's own calibration: at the processed size, as its disparities are.
+    m_readouts->showCursor(m_shown, m_cursor, report.calibration);
     emit frameShown(result);
 }
 
@@ -576,8 +586,8 @@ void MainWindow::updateTeleopView(const PipelineResult &result, const QImage &re
     const auto nearest = nearestObstacleDisparity(frame.disparity, frame.report.decision.stats, CenterWindow,
                                                   frame.report.decision.ground.floor);
     std::optional<double> metres;
-    if (nearest && *nearest > 0.0 && m_calibration)
-        metres = m_calibration->depthOf(*nearest);
+    if (const auto &calibration = frame.report.calibration; nearest && *nearest > 0.0 && calibration)
+        metres = calibration->depthOf(*nearest); // at the processed size, as the map
     m_teleopView->setNearestObstacle(nearest, metres);
     QString status = tr("%1 | latency %2 ms").arg(m_sourceDescription).arg(result.measurements.latencyMs, 0, 'f', 0);
     if (m_link.isStreaming())

@@ -115,6 +115,7 @@ private:
     void buildDocks();
     void buildMenusAndShortcuts();
     void restoreUiState();
+    void updateDepthScale(); // the colour bar's metres, at the processed size
     void useCalibration(std::optional<StereoCalibration> calibration, const QString &origin);
     void onResult(const PipelineResult &result);
     void render();

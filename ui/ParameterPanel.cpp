@@ -428,10 +428,34 @@ void ParameterPanel::edit(const ParameterSpec &spec, const ParameterValue &value
 {
     if (m_filling)
         return;
-    // The write may change other rows too (a matcher brings its own defaults): show them all.
+    const Settings before = m_shown;
+    // The write may change other rows too (a matcher brings its own defaults, a downscale factor
+    // rescales T and the search range): show them all.
     spec.write(m_shown, value);
     showValues();
     accept();
+    if (spec.key == "downscale" && m_accepted.downscale != before.downscale && m_accepted.downscale == m_shown.downscale)
+        showMessage(downscaleMessage(before, m_accepted), false);
+}
+
+QString ParameterPanel::downscaleMessage(const Settings &before, const Settings &after) const
+{
+    const auto resolution = [](int downscale) {
+        return downscale == 1 ? tr("full size") : tr("1/%1").arg(downscale);
+    };
+    const auto pixels = [](double value) { return QString::number(value, 'g', 4); };
+    QString message = tr("T %1 px at %2 is %3 px at %4")
+                          .arg(pixels(before.decision.threshold), resolution(before.downscale),
+                               pixels(after.decision.threshold), resolution(after.downscale));
+    // Calibrated, the distance is what stays; without, the disparity scales with the image.
+    if (m_calibration)
+        message += tr(" (%1 m, kept)").arg(m_calibration->depthOf(after.decision.threshold * after.downscale), 0, 'f', 2);
+    else
+        message += tr(" (a disparity scales with the image)");
+    message += tr("; search range %1 px (was %2)")
+                   .arg(after.matcher.range.numDisparities)
+                   .arg(before.matcher.range.numDisparities);
+    return message;
 }
 
 void ParameterPanel::editThresholdMetres(double metres)
@@ -439,7 +463,8 @@ void ParameterPanel::editThresholdMetres(double metres)
     if (m_filling || !m_calibration)
         return;
     const ParameterSpec *spec = findParameter("threshold");
-    const double disparity = m_calibration->disparityAt(metres);
+    // In pixels at the processed resolution, where the focal length is 1/downscale of the camera's.
+    const double disparity = m_calibration->disparityAt(metres) / m_shown.downscale;
     if (!spec || !std::isfinite(disparity))
         return;
     edit(*spec, std::clamp(disparity, spec->minimum, spec->maximum));
@@ -486,7 +511,7 @@ void ParameterPanel::showMetres()
     m_thresholdMetres->setVisible(m_calibration.has_value());
     if (!m_calibration)
         return;
-    const double depth = m_calibration->depthOf(m_shown.decision.threshold);
+    const double depth = m_calibration->depthOf(m_shown.decision.threshold * m_shown.downscale);
     m_thresholdMetres->setValue(std::isfinite(depth) ? depth : kMaxMetres);
 }
 

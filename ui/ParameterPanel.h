@@ -47,7 +47,9 @@ public:
     // this stays at the one before it.
     Settings settings() const { return m_accepted; }
 
-    // With a calibration, T can also be read and entered as a distance (Z = f B / d).
+    // With a calibration (the camera's, at full size), T can also be read and entered as a
+    // distance (Z = f B / d, f at the processed resolution). A change of downscale factor keeps
+    // that distance and says what T in pixels became.
     void setCalibration(const std::optional<StereoCalibration> &calibration);
     void setProfileDialogs(std::shared_ptr<ProfileDialogs> dialogs);
     // The mount the source knows (a simulated camera's): with it, the ground modes need no mount given.
@@ -100,6 +102,7 @@ private:
     // band holds a row); shows why not otherwise, and the last good settings stay in force.
     void accept();
     void showMessage(const QString &message, bool error);
+    QString downscaleMessage(const Settings &before, const Settings &after) const;
 
     Settings m_shown;
     Settings m_accepted;

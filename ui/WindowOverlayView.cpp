@@ -48,7 +48,7 @@ void WindowOverlayView::mouseMoveEvent(QMouseEvent *event)
         return;
     const QPointF p = imageToWidget().inverted().map(event->position());
     const QPoint pixel(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
-    emit cursorMoved(m_image.rect().contains(pixel) ? pixel : QPoint(-1, -1));
+    emit cursorMoved(QRect(QPoint(0, 0), m_mapSize).contains(pixel) ? pixel : QPoint(-1, -1));
 }
 
 void WindowOverlayView::leaveEvent(QEvent *)
@@ -60,6 +60,8 @@ void WindowOverlayView::setFrame(const QImage &image, const FrameReport &report)
 {
     m_image = image;
     m_report = report;
+    const FrameStats &stats = report.decision.stats;
+    m_mapSize = stats.width > 0 && stats.height > 0 ? QSize(stats.width, stats.height) : image.size();
     update();
 }
 
@@ -101,9 +103,9 @@ QTransform WindowOverlayView::imageToWidget() const
 {
     if (m_image.isNull())
         return {};
-    const double scale = std::min(width() / double(m_image.width()), height() / double(m_image.height()));
-    const double dx = (width() - scale * m_image.width()) / 2.0;
-    const double dy = (height() - scale * m_image.height()) / 2.0;
+    const double scale = std::min(width() / double(m_mapSize.width()), height() / double(m_mapSize.height()));
+    const double dx = (width() - scale * m_mapSize.width()) / 2.0;
+    const double dy = (height() - scale * m_mapSize.height()) / 2.0;
     return QTransform(scale, 0, 0, scale, dx, dy);
 }
 
@@ -116,24 +118,33 @@ void WindowOverlayView::paintEvent(QPaintEvent *)
 
     const QTransform transform = imageToWidget();
     painter.setTransform(transform);
-    painter.drawImage(0, 0, m_image);
+    const QRectF map(QPointF(0, 0), QSizeF(m_mapSize));
+    if (m_image.size() == m_mapSize) {
+        painter.drawImage(0, 0, m_image);
+    } else {
+        // The full-size image under a smaller map: smooth, as it would be shown at this scale; a
+        // small map itself (the disparity view) stays in whole pixels, one block each.
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, m_image.width() > m_mapSize.width());
+        painter.drawImage(map, m_image);
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    }
     if (!m_floorTint.isNull()) {
         // Pale and light: the floor is seen through it, and it never looks like an obstacle.
         painter.setOpacity(0.45);
-        painter.drawImage(0, 0, m_floorTint);
+        painter.drawImage(map, m_floorTint);
         painter.setOpacity(1.0);
     }
     if (!m_aboveTint.isNull()) {
         painter.setOpacity(0.55);
-        painter.drawImage(0, 0, m_aboveTint);
+        painter.drawImage(map, m_aboveTint);
         painter.setOpacity(1.0);
     }
     if (m_cursor.x() >= 0) {
         QPen cross(QColor(255, 255, 255, 220), 1.0);
         cross.setCosmetic(true);
         painter.setPen(cross);
-        painter.drawLine(QPointF(m_cursor.x() + 0.5, 0), QPointF(m_cursor.x() + 0.5, m_image.height()));
-        painter.drawLine(QPointF(0, m_cursor.y() + 0.5), QPointF(m_image.width(), m_cursor.y() + 0.5));
+        painter.drawLine(QPointF(m_cursor.x() + 0.5, 0), QPointF(m_cursor.x() + 0.5, m_mapSize.height()));
+        painter.drawLine(QPointF(0, m_cursor.y() + 0.5), QPointF(m_mapSize.width(), m_cursor.y() + 0.5));
     }
     if (!m_report) {
         painter.resetTransform();
@@ -146,8 +157,8 @@ void WindowOverlayView::paintEvent(QPaintEvent *)
     const int bottom = stats.rows.bottom;
 
     // Outside the band: dimmed.
-    painter.fillRect(QRectF(0, 0, m_image.width(), top), QColor(0, 0, 0, 140));
-    painter.fillRect(QRectF(0, bottom, m_image.width(), m_image.height() - bottom), QColor(0, 0, 0, 140));
+    painter.fillRect(QRectF(0, 0, m_mapSize.width(), top), QColor(0, 0, 0, 140));
+    painter.fillRect(QRectF(0, bottom, m_mapSize.width(), m_mapSize.height() - bottom), QColor(0, 0, 0, 140));
 
     // Blind band: hatched.
     const int blindColumns = stats.blindColumns;

@@ -71,6 +71,7 @@ QJsonObject toJson(const FrameReport &report)
         {"timing_ms", timings},
         {"warnings", warnings},
         {"blind_columns", stats.blindColumns},
+        {"downscale", report.downscale},
     };
     const GroundOutcome &g = report.decision.ground;
     QJsonObject ground{{"mode", text(toString(g.mode))},

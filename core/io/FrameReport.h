@@ -27,6 +27,7 @@ struct SimulationReport {
 struct FrameReport {
     long long frame = 0;
     std::string source; // where the frame came from (a file name, a camera)
+    int downscale = 1;  // the factor the frame was processed at: its pixels are 1/downscale of the camera's
     DecisionParameters parameters;
     FrameDecision decision;
     std::vector<std::pair<std::string, double>> timingsMs; // stage name, milliseconds

@@ -56,6 +56,7 @@ QStringList ReportWriter::csvHeader()
     h << "decision_mean" << "decision_threshold" << "decision_multi" << "decision";
     for (const char *stage : kStages)
         h << QStringLiteral("%1_ms").arg(QLatin1String(stage));
+    h << "downscale"; // last, so that the columns before keep their places
     return h;
 }
 
@@ -95,6 +96,7 @@ QStringList ReportWriter::csvRow(const FrameReport &report)
                 value = number(ms);
         r << value;
     }
+    r << QString::number(report.downscale);
     return r;
 }
 

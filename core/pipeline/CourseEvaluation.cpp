@@ -31,7 +31,7 @@ std::expected<CourseRun, std::string> runCourse(const Course &course, const Eval
 
     Settings settings = options.settings;
     if (options.thresholdMetres)
-        settings.decision.threshold = calibration->disparityAt(*options.thresholdMetres);
+        settings.decision.threshold = calibration->disparityAt(*options.thresholdMetres) / settings.downscale; // processed px
     FrameAnalyzer analyzer;
     if (auto applied = analyzer.setSettings(settings); !applied)
         return std::unexpected(course.source + ": " + applied.error());

@@ -41,8 +41,11 @@ DisparityMap groundTruthAt(const FrameTruth &truth, const DisparityMap &processe
 
 std::expected<void, std::string> FrameAnalyzer::setSettings(const Settings &settings)
 {
+    if (auto allowed = checkDownscale(settings.downscale); !allowed)
+        return allowed;
     if (auto applied = m_processor.setMatcherParameters(settings.matcher); !applied)
         return applied;
+    (void)m_processor.setDownscale(settings.downscale);
     m_settings = settings;
     return {};
 }
@@ -61,16 +64,19 @@ std::expected<FrameResult, std::string> FrameAnalyzer::analyze(const CapturedPai
     FrameResult result;
     result.reference = std::move(frame->rectifiedLeft);
     result.rectifiedRight = std::move(frame->rectifiedRight);
+    result.view = std::move(frame->view);
     result.rawLeft = pair.left;
     result.rawRight = pair.right;
     result.disparity = std::move(frame->disparity);
     result.captureTimestampUs = pair.timestampUs;
     result.report.frame = pair.sequence;
     result.report.source = pair.origin;
-    result.report.calibration = m_processor.calibration();
+    result.report.downscale = m_processor.downscale();
+    // At the processed size: its focal length and every distance beside a disparity are in processed pixels.
+    result.report.calibration = m_processor.processedCalibration();
     result.report.timingsMs = {{"rectify", frame->rectifyMs}, {"match", frame->matchMs}};
     result.sourceMount = m_sourceMount;
-    if (const auto &calibration = m_processor.calibration())
+    if (const auto &calibration = m_processor.processedCalibration())
         result.floorGeometry = floorGeometryOf(*calibration, {result.disparity.width(), result.disparity.height()});
     if (pair.truth) {
         result.groundTruth = groundTruthAt(*pair.truth, result.disparity);

@@ -16,8 +16,9 @@ namespace stereoavoid {
 // Everything one processed frame gives its consumers.
 struct FrameResult {
     FrameReport report;
-    cv::Mat reference;      // the rectified left image
+    cv::Mat reference;      // the rectified left image as matched: at the processed size, grey for block matching
     cv::Mat rectifiedRight;
+    RectifiedView view;     // the full-size rectified left image for display, made by view.image() on request
     cv::Mat rawLeft;        // the pair as captured (shared, not copied): calibration needs it raw
     cv::Mat rawRight;
     DisparityMap disparity;
@@ -31,7 +32,8 @@ struct FrameResult {
 class FrameAnalyzer
 {
 public:
-    // Applies the matcher parameters (validated) and keeps the decision parameters.
+    // Applies the matcher parameters and the downscale factor (validated) and keeps the decision
+    // parameters.
     std::expected<void, std::string> setSettings(const Settings &settings);
     const Settings &settings() const { return m_settings; }
     void setCalibration(std::optional<StereoCalibration> calibration);

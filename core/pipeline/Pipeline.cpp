@@ -1,6 +1,7 @@
 #include "core/pipeline/Pipeline.h"
 
 #include "core/settings/SettingsCheck.h"
+#include "core/stereo/Rectifier.h"
 
 #include "core/base/Stopwatch.h"
 
@@ -68,12 +69,14 @@ std::expected<void, std::string> Pipeline::setSettings(const Settings &settings)
 {
     if (auto valid = settings.matcher.validate(); !valid)
         return valid;
+    if (auto valid = checkDownscale(settings.downscale); !valid)
+        return valid;
     if (auto reachable = checkReachable(settings, 0); !reachable)
         return reachable;
     {
         const std::lock_guard lock(m_mutex);
-        if (!(settings.matcher == m_settings.matcher))
-            m_settingsChanged = true;
+        if (!(settings.matcher == m_settings.matcher) || settings.downscale != m_settings.downscale)
+            m_settingsChanged = true; // the last frame is matched again
         if (!(settings.decisionParameters() == m_settings.decisionParameters()))
             m_decisionChanged = true;
         m_settings = settings;

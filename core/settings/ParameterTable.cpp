@@ -1,5 +1,6 @@
 #include "core/settings/ParameterTable.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -110,9 +111,50 @@ ParameterSpec choiceRow(std::string_view key, std::string_view label, std::strin
     return p;
 }
 
+
+int roundUpTo16(double value)
+{
+    return 16 * std::max(1, static_cast<int>(std::ceil(value / 16.0 - 1e-9)));
+}
+
+// A change of downscale factor rescales T and the search range with the image, so that they keep
+// their distances: T by the ratio of the factors, the range rounded outwards (never nearer than the
+// range before: a near obstacle seen before stays inside it). Rows are read in table order, so a
+// T or range given with the factor (command line, profile) is applied after this.
+void changeDownscale(Settings &s, int downscale)
+{
+    const double ratio = double(s.downscale) / double(downscale);
+    if (ratio != 1.0) {
+        SearchRange &range = s.matcher.range;
+        const int top = range.minDisparity + range.numDisparities;
+        range.minDisparity = static_cast<int>(std::floor(range.minDisparity * ratio));
+        range.numDisparities = std::min(1024, roundUpTo16(top * ratio - range.minDisparity));
+        s.decision.threshold *= ratio;
+    }
+    s.downscale = downscale;
+}
+
 std::vector<ParameterSpec> makeTable()
 {
     std::vector<ParameterSpec> t;
+
+    // Processing (first: a factor given with T or the range is applied before them).
+    {
+        ParameterSpec p;
+        p.key = "downscale";
+        p.label = "Downscale";
+        p.group = "processing";
+        p.kind = ParameterKind::Choice;
+        p.choices = {"1", "2", "4"};
+        p.help = "rectify and match at 1/N of the camera's resolution (2: a quarter of the pixels), for a weak "
+                 "machine; the views still show the full image. Every pixel option and figure is then in pixels at "
+                 "the processed resolution. The factor rescales T's default (120 px at full size is 60 px at 1/2, "
+                 "the same distance) and the search range's (256 becomes 128: divided, rounded up to a multiple of "
+                 "16); a T or a range given with it is taken as it is, in processed pixels";
+        p.read = [](const Settings &s) { return ParameterValue(std::to_string(s.downscale)); };
+        p.write = [](Settings &s, const ParameterValue &v) { changeDownscale(s, std::stoi(std::get<std::string>(v))); };
+        t.push_back(std::move(p));
+    }
 
     // Decision (SPEC sections 3 and 4).
     t.push_back(choiceRow(
@@ -122,8 +164,9 @@ std::vector<ParameterSpec> makeTable()
         "above T, or turn around if all are blocked",
         [](Settings &s) -> auto & { return s.decision.method; }, decisionMethodFromString));
     t.push_back(realRow("threshold", "Threshold T", "decision", 0.0, 1024.0, "px",
-                        "disparity above which a pixel counts as a near obstacle (120 px is about 0.5 m for a "
-                        "Bumblebee2 at 640x480)",
+                        "disparity above which a pixel counts as a near obstacle, in pixels at the processed resolution "
+                        "(120 px is about 0.5 m for a Bumblebee2 at 640x480, 60 px at --downscale 2), or a distance "
+                        "such as 0.5m with a calibration",
                         [](Settings &s) -> auto & { return s.decision.threshold; }));
     t.push_back(realRow("rate", "Rate r", "decision", 0.0, 1.0, "",
                         "fraction of a window's pixels above T at which the window counts as blocked",
@@ -202,8 +245,8 @@ std::vector<ParameterSpec> makeTable()
                            [](Settings &s) -> auto & { return s.matcher.range.minDisparity; }));
     {
         ParameterSpec p = integerRow("num-disparities", "Number of disparities", "stereo", 16, 1024, "px",
-                                     "size of the disparity search range; OpenCV's matchers search nothing in "
-                                     "the leftmost min + num columns",
+                                     "size of the disparity search range, in pixels at the processed resolution; "
+                                     "OpenCV's matchers search nothing in the leftmost min + num columns",
                                      [](Settings &s) -> auto & { return s.matcher.range.numDisparities; });
         p.multipleOf = 16;
         t.push_back(std::move(p));

@@ -12,6 +12,9 @@ struct Settings {
     DecisionParameters decision;
     DisparityEncoding disparityEncoding;
     MatcherParameters matcher;
+    // 1, 2 or 4: frames are rectified and matched at 1/downscale of the camera's resolution, and
+    // every pixel setting above (T, the search range, tolerances) is in pixels at that resolution.
+    int downscale = 1;
     // Exposure, gain, shutter, white balance for a camera that has them: set when a source opens.
     // Not in the parameter table (no range of their own: each camera has its own); profiles carry
     // them in their "camera" object, recordings and the last run's settings do not.

@@ -33,6 +33,9 @@ std::expected<std::string, std::string> toText(const ParameterSpec &spec, const 
             return std::unexpected(std::string("is not a number"));
         return spec.format(ParameterValue(value.toDouble()));
     case ParameterKind::Choice:
+        // A number among the choices ("downscale": 2) reads as its text.
+        if (value.isDouble() && value.toDouble() == std::floor(value.toDouble()))
+            return std::to_string(static_cast<long long>(value.toDouble()));
         if (!value.isString())
             return std::unexpected(std::string("is not a string"));
         return value.toString().toStdString();

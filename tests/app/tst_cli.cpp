@@ -342,6 +342,38 @@ private slots:
         QVERIFY(std::abs(calibration["threshold_m"].toDouble() - 1.0) < 1e-9);
     }
 
+    // SPEC 5: at --downscale 2 every pixel figure is at the processed resolution, and T and the
+    // search range given by default follow the factor (120 px is 60 px; 256 disparities are 128).
+    void downscaledRunReportsProcessedPixels()
+    {
+        const QStringList pair{"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right",
+                               kBumblebee + "chair01_right.jpg", "--calibration", kBumblebee + "stereo.yaml"};
+        const Run full = run(pair);
+        const Run half = run(pair + QStringList{"--downscale", "2"});
+        QVERIFY2(full.exitCode == 0, full.err.constData());
+        QVERIFY2(half.exitCode == 0, half.err.constData());
+        const QJsonObject f = QJsonDocument::fromJson(full.out).object();
+        const QJsonObject h = QJsonDocument::fromJson(half.out).object();
+        QCOMPARE(f["downscale"].toInt(), 1);
+        QCOMPARE(h["downscale"].toInt(), 2);
+        QCOMPARE(h["width"].toInt(), 320);
+        QCOMPARE(h["height"].toInt(), 240);
+        QCOMPARE(h["threshold"].toDouble(), 60.0);
+        QCOMPARE(h["windows"].toArray()[1].toObject()["pixels"].toInt(), 107 * 240);
+        // The calibration at the processed size: half the focal length, the same distance for T.
+        const QJsonObject fc = f["calibration"].toObject(), hc = h["calibration"].toObject();
+        QVERIFY(std::abs(hc["focal_px"].toDouble() - fc["focal_px"].toDouble() / 2.0) < 1e-9 * fc["focal_px"].toDouble());
+        QVERIFY(std::abs(hc["threshold_m"].toDouble() - fc["threshold_m"].toDouble()) < 1e-6);
+
+        // T given with the factor is taken as it is, in processed pixels; in metres it stays metres.
+        const Run given = run(pair + QStringList{"--downscale", "2", "--threshold", "50"});
+        QCOMPARE(QJsonDocument::fromJson(given.out).object()["threshold"].toDouble(), 50.0);
+        const Run metres = run(pair + QStringList{"--downscale", "2", "--threshold", "1.0m"});
+        QVERIFY2(metres.exitCode == 0, metres.err.constData());
+        const QJsonObject m = QJsonDocument::fromJson(metres.out).object()["calibration"].toObject();
+        QVERIFY(std::abs(m["threshold_m"].toDouble() - 1.0) < 1e-9);
+    }
+
     void reportsEqualTheHeadlessJson()
     {
         const QString jsonl = m_dir.filePath(QStringLiteral("run.jsonl"));
@@ -718,6 +750,10 @@ private slots:
                                                             << "--block-size: 3 is too small for block matching";
         QTest::newRow("even block") << QStringList{"--headless", "--block-size", "8"} << "--block-size: 8 is not odd";
         QTest::newRow("unknown matcher") << QStringList{"--headless", "--matcher", "elas"} << "allowed: sad, bm or sgbm";
+        QTest::newRow("downscale by 3") << QStringList{"--headless", "--downscale", "3"}
+                                        << "--downscale: '3' is not a valid choice; allowed: 1, 2 or 4";
+        QTest::newRow("downscale of a given map") << QStringList{"--headless", "--disparity", kTeddy, "--downscale", "2"}
+                                                  << "--downscale reduces stereo pairs before matching";
         QTest::newRow("unknown source") << QStringList{"--headless", "--source", "webcam"} << "is not a source; allowed";
         QTest::newRow("zero frames") << QStringList{"--headless", "--frames", "0"} << "--frames: '0'";
         QTest::newRow("negative fps") << QStringList{"--headless", "--fps", "-2"} << "--fps: '-2' is out of range";

@@ -53,6 +53,7 @@ private slots:
         QTest::newRow("min-disparity -16") << "min-disparity" << "-16";
         QTest::newRow("disparity-scale 256") << "disparity-scale" << "256";
         QTest::newRow("disparity-invalid 65535") << "disparity-invalid" << "65535";
+        QTest::newRow("downscale 4") << "downscale" << "4";
     }
 
     void accepted()
@@ -83,6 +84,44 @@ private slots:
         QTest::newRow("num-disparities not a multiple of 16") << "num-disparities" << "100" << "not a multiple of 16";
         QTest::newRow("num-disparities fractional") << "num-disparities" << "16.5" << "not a whole number";
         QTest::newRow("zero scale") << "disparity-scale" << "0" << "greater than 0";
+        QTest::newRow("downscale by 3") << "downscale" << "3" << "'3' is not a valid choice; allowed: 1, 2 or 4";
+        QTest::newRow("downscale by 0") << "downscale" << "0" << "allowed: 1, 2 or 4";
+        QTest::newRow("downscale by a half") << "downscale" << "0.5" << "allowed: 1, 2 or 4";
+    }
+
+    // A downscale factor rescales T and the search range with the image; the range is rounded up
+    // to a multiple of 16, never nearer than before, and the way back restores them.
+    void downscaleRescalesTAndTheRange_data()
+    {
+        QTest::addColumn<int>("factor");
+        QTest::addColumn<double>("threshold");
+        QTest::addColumn<int>("numDisparities");
+        QTest::newRow("full size: the paper's") << 1 << 120.0 << 256;
+        QTest::newRow("1/2: 60 px, 128 disparities") << 2 << 60.0 << 128;
+        QTest::newRow("1/4: 30 px, 64 disparities") << 4 << 30.0 << 64;
+    }
+
+    void downscaleRescalesTAndTheRange()
+    {
+        QFETCH(int, factor);
+        QFETCH(double, threshold);
+        QFETCH(int, numDisparities);
+        Settings s;
+        QVERIFY(applyParameter(s, "downscale", std::to_string(factor)));
+        QCOMPARE(s.downscale, factor);
+        QCOMPARE(s.decision.threshold, threshold);
+        QCOMPARE(s.matcher.range.numDisparities, numDisparities);
+        QVERIFY(applyParameter(s, "downscale", "1"));
+        QCOMPARE(s.decision.threshold, 120.0);
+        QCOMPARE(s.matcher.range.numDisparities, 256);
+
+        // 96 disparities (0..95 px) at full size reach 47.5 px at 1/2: 48 would do, 16-rounded is 48;
+        // at 1/4, 24 rounds up to 32 (never fewer than the depths searched before).
+        Settings narrow;
+        narrow.matcher.range.numDisparities = 96;
+        QVERIFY(applyParameter(narrow, "downscale", std::to_string(factor)));
+        QVERIFY(narrow.matcher.range.numDisparities % 16 == 0);
+        QVERIFY(narrow.matcher.range.numDisparities * factor >= 96);
     }
 
     void rejected()

@@ -78,6 +78,24 @@ private slots:
         QCOMPARE(s->decision.rate, 0.4);
     }
 
+    // A profile at a downscale: the factor is applied first (it rescales the defaults), then the
+    // T and range it holds, which are in processed pixels; the factor may be written as a number.
+    void downscaleBeforeItsPixelValues()
+    {
+        const QJsonObject json{{"format", "stereoavoid-settings"}, {"version", 1},
+                               {"parameters", QJsonObject{{"threshold", 50}, {"downscale", 2}}}};
+        const auto s = settingsFromJson(json);
+        QVERIFY2(s, s ? "" : s.error().c_str());
+        QCOMPARE(s->downscale, 2);
+        QCOMPARE(s->decision.threshold, 50.0);
+        QCOMPARE(s->matcher.range.numDisparities, 128);
+        const auto back = settingsFromJson(settingsToJson(*s));
+        QVERIFY(back);
+        QCOMPARE(back->downscale, 2);
+        QCOMPARE(back->decision.threshold, 50.0);
+        QCOMPARE(back->matcher.range.numDisparities, 128);
+    }
+
     void badFiles_data()
     {
         QTest::addColumn<QJsonObject>("json");

@@ -306,6 +306,99 @@ private slots:
         QCOMPARE(r.data, right.data);
     }
 
+    // --downscale: one remap straight to the processed size, which must be the full-size
+    // rectification reduced (up to the block average INTER_AREA takes and a bilinear tap does not).
+    void downscaleRectifiesToTheProcessedSize_data()
+    {
+        QTest::addColumn<int>("factor");
+        QTest::addColumn<double>("largestMeanDifference"); // grey levels; measured 0.85 at 1/2, 2.8 at 1/4
+        QTest::newRow("half") << 2 << 3.0;
+        QTest::newRow("quarter") << 4 << 6.0;
+    }
+
+    void downscaleRectifiesToTheProcessedSize()
+    {
+        QFETCH(int, factor);
+        QFETCH(double, largestMeanDifference);
+        auto c = readCalibration(STEREOAVOID_TEST_DATA "/bumblebee2/stereo.yaml");
+        QVERIFY(c);
+        const cv::Mat rawLeft = cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_left.jpg", cv::IMREAD_GRAYSCALE);
+        const cv::Mat rawRight = cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_right.jpg", cv::IMREAD_GRAYSCALE);
+        QVERIFY(!rawLeft.empty() && !rawRight.empty());
+
+        Rectifier full, reduced;
+        full.setCalibration(*c);
+        reduced.setCalibration(*c);
+        QVERIFY(reduced.setDownscale(factor));
+        cv::Mat fl, fr, l, r;
+        QVERIFY(full.rectify(rawLeft, rawRight, fl, fr));
+        QVERIFY(reduced.rectify(rawLeft, rawRight, l, r));
+        const cv::Size processed(640 / factor, 480 / factor);
+        QCOMPARE(l.size(), processed);
+        QCOMPARE(r.size(), processed);
+        cv::Mat expected;
+        cv::resize(fl, expected, processed, 0, 0, cv::INTER_AREA);
+        // Away from the border, where the full-size image has no raw pixels to average.
+        const cv::Rect inner(4, 4, processed.width - 8, processed.height - 8);
+        const double difference = cv::norm(l(inner), expected(inner), cv::NORM_L1) / double(inner.area());
+        qInfo("mean difference to the full-size rectification reduced: %.2f grey levels", difference);
+        QVERIFY2(difference < largestMeanDifference, qPrintable(QString::number(difference)));
+
+        // The processed calibration is the camera at that size: f and the principal point scale.
+        QVERIFY(reduced.processedCalibration());
+        const StereoCalibration &p = *reduced.processedCalibration();
+        QCOMPARE(p.imageSize, (ImageSize{processed.width, processed.height}));
+        QVERIFY(std::abs(p.focalLength() - c->focalLength() / factor) < 1e-9);
+        QVERIFY(std::abs(p.principalPoint().x() - ((c->principalPoint().x() + 0.5) / factor - 0.5)) < 1e-9);
+        QVERIFY(std::abs(p.baseline() - c->baseline()) < 1e-9);
+        // A point keeps its place in space: (x, y, d) at full size is (x', y', d / factor) here.
+        const Eigen::Vector3d there = c->reproject(300.0, 200.0, 40.0);
+        const Eigen::Vector3d here =
+            p.reproject((300.0 + 0.5) / factor - 0.5, (200.0 + 0.5) / factor - 0.5, 40.0 / factor);
+        QVERIFY2((there - here).norm() < 1e-6 * there.norm(), qPrintable(QString::number((there - here).norm())));
+
+        // The view is of the full image, in the raw image's colours.
+        const cv::Mat colour = cv::imread(STEREOAVOID_TEST_DATA "/bumblebee2/chair01_left.jpg");
+        const cv::Mat shown = reduced.viewOf(colour).image();
+        QCOMPARE(shown.size(), cv::Size(640, 480));
+        QCOMPARE(shown.channels(), 3);
+    }
+
+    void downscaleWithoutCalibrationReducesOnce()
+    {
+        Rectifier rectifier;
+        QVERIFY(rectifier.setDownscale(2));
+        cv::Mat1b left(480, 640), right(480, 640);
+        cv::randu(left, 0, 256);
+        cv::randu(right, 0, 256);
+        cv::Mat l, r, expected;
+        QVERIFY(rectifier.rectify(left, right, l, r));
+        QCOMPARE(l.size(), cv::Size(320, 240));
+        cv::resize(left, expected, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+        QCOMPARE(cv::norm(l, expected, cv::NORM_INF), 0.0);
+        QVERIFY(!rectifier.processedCalibration());
+    }
+
+    void downscaleRefusesOtherFactors_data()
+    {
+        QTest::addColumn<int>("factor");
+        for (int f : {0, 3, 8, -2})
+            QTest::addRow("%d", f) << f;
+    }
+
+    void downscaleRefusesOtherFactors()
+    {
+        QFETCH(int, factor);
+        Rectifier rectifier;
+        QVERIFY(rectifier.setDownscale(2));
+        const auto refused = rectifier.setDownscale(factor);
+        QVERIFY(!refused);
+        const QString message = QString::fromStdString(refused.error());
+        QVERIFY2(message.startsWith(QLatin1String("--downscale: ")) && message.contains(QLatin1String("allowed: 1, 2 or 4")),
+                 qPrintable(message));
+        QCOMPARE(rectifier.downscale(), 2); // the factor before stays
+    }
+
     void sizeChecks()
     {
         Rectifier rectifier;

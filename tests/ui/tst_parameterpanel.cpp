@@ -600,6 +600,50 @@ private slots:
         QVERIFY(metres->isHidden());
     }
 
+    // A downscale change keeps T's distance when calibrated (the focal length in processed pixels
+    // changes with the factor) and says what T in pixels became; uncalibrated, T scales with the image.
+    void downscaleKeepsTheDistanceOfT()
+    {
+        const auto calibration = readCalibration(kBumblebee);
+        QVERIFY(calibration);
+        const double fB = calibration->focalLength() * calibration->baseline();
+        ParameterPanel panel;
+        panel.setCalibration(*calibration);
+        auto *metres = panel.findChild<QDoubleSpinBox *>("threshold-metres");
+        auto *threshold = panel.findChild<QDoubleSpinBox *>("threshold");
+        auto *downscale = panel.findChild<QComboBox *>("downscale");
+        QVERIFY(metres && threshold && downscale);
+        metres->setValue(0.8);
+        const double full = panel.settings().decision.threshold;
+        QVERIFY(qAbs(full - fB / 0.8) < 1e-9);
+
+        Emitted emitted(panel);
+        downscale->setCurrentText(QStringLiteral("2"));
+        QCOMPARE(emitted.values.size(), std::size_t(1));
+        QCOMPARE(emitted.values[0].downscale, 2);
+        QVERIFY(qAbs(emitted.values[0].decision.threshold - full / 2.0) < 1e-9);
+        QCOMPARE(emitted.values[0].matcher.range.numDisparities, 128);
+        QVERIFY2(qAbs(metres->value() - 0.8) < 0.005, qPrintable(QString::number(metres->value())));
+        QVERIFY(qAbs(threshold->value() - full / 2.0) < 0.005);
+        const QString said = panel.findChild<QLabel *>("message")->text();
+        QVERIFY2(said.contains(QStringLiteral("T %1 px at full size is %2 px at 1/2")
+                                   .arg(QString::number(full, 'g', 4), QString::number(full / 2.0, 'g', 4)))
+                     && said.contains(QLatin1String("0.80 m, kept")),
+                 qPrintable(said));
+
+        // A distance entered at 1/2 is in processed pixels: half the full-size disparity.
+        metres->setValue(0.5);
+        QVERIFY(qAbs(panel.settings().decision.threshold - fB / 0.5 / 2.0) < 1e-9);
+
+        // Uncalibrated: T follows the image.
+        ParameterPanel plain;
+        plain.findChild<QComboBox *>("downscale")->setCurrentText(QStringLiteral("4"));
+        QCOMPARE(plain.settings().decision.threshold, 30.0);
+        QCOMPARE(plain.settings().matcher.range.numDisparities, 64);
+        const QString plainSaid = plain.findChild<QLabel *>("message")->text();
+        QVERIFY2(plainSaid.contains(QLatin1String("T 120 px at full size is 30 px at 1/4")), qPrintable(plainSaid));
+    }
+
     void resetToDefaults()
     {
         ParameterPanel panel;

@@ -5,6 +5,8 @@
 #include "ui/DisparityColorizer.h"
 #include "ui/WindowOverlayView.h"
 
+#include <QMouseEvent>
+#include <QSignalSpy>
 #include <QTest>
 
 #include <cmath>
@@ -119,6 +121,36 @@ private slots:
         QCOMPARE(shot.pixelColor(100, 200), QColor(Qt::black)); // inside the left window, below its label
         QVERIFY2(isBright(shot.pixelColor(1, 180)), qPrintable(shot.pixelColor(1, 180).name())); // left edge
         QCOMPARE(shot.pixelColor(500, 200), QColor(Qt::black));
+    }
+
+    // At --downscale the reference is the full-size image and the report the processed map's:
+    // the windows and the cursor are in map pixels, the image is scaled onto the map.
+    void aFullSizeImageUnderAProcessedMap()
+    {
+        DisparityMap map;
+        map.pixels = cv::Mat1f(120, 300, 10.0f);
+        QImage image(600, 240, QImage::Format_RGB32);
+        image.fill(Qt::black);
+        image.setPixelColor(450, 100, Qt::red); // full-size pixel (450, 100) is map pixel (225, 50)
+
+        WindowOverlayView view;
+        view.resize(600, 240);
+        view.setFrame(image, reportFor(map));
+        const QTransform t = view.imageToWidget();
+        QCOMPARE(t.map(QPointF(100, 60)), QPointF(200, 120)); // map pixels, twice in the widget
+        const QImage shot = view.grab().toImage();
+        QVERIFY2(shot.pixelColor(450, 100).red() > 100, qPrintable(shot.pixelColor(450, 100).name()));
+        const QColor forward = directionColor(Direction::Forward);
+        const QColor atBoundary = shot.pixelColor(201, 180); // map column 100: left | center
+        QVERIFY2(qAbs(atBoundary.green() - forward.green()) < 40 && atBoundary.red() < 120,
+                 qPrintable(atBoundary.name()));
+
+        QSignalSpy moved(&view, &WindowOverlayView::cursorMoved);
+        QMouseEvent move(QEvent::MouseMove, QPointF(451, 101), view.mapToGlobal(QPointF(451, 101)), Qt::NoButton,
+                         Qt::NoButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&view, &move);
+        QCOMPARE(moved.size(), 1);
+        QCOMPARE(moved.at(0).at(0).toPoint(), QPoint(225, 50));
     }
 
     void blindBandIsHatched()
