@@ -159,6 +159,7 @@ private slots:
         QTest::newRow("negative minimum disparity") << -24 << 64 << 9 << 15 << 1 << false << QSize(180, 64);
         QTest::newRow("range wider than the image") << 8 << 512 << 7 << 15 << 0 << false << QSize(150, 50);
         QTest::newRow("range not a multiple of 32") << 3 << 80 << 11 << 5 << 1 << false << QSize(211, 77);
+        QTest::newRow("wide left-right tolerance") << 0 << 128 << 9 << 15 << 5 << false << QSize(240, 64);
     }
 
     void everyKernelGivesTheSameOutput()
@@ -308,6 +309,28 @@ private slots:
         qInfo("left-right check removed %d pixels with known truth, %d of them wrong", removed, removedWrong);
         QVERIFY(removed > 1000);
         QVERIFY2(removedWrong * 2 > removed, qPrintable(QStringLiteral("%1 of %2").arg(removedWrong).arg(removed)));
+    }
+
+    // A wider tolerance only adds candidates, so it keeps every pixel a narrower one keeps; one as
+    // wide as the range accepts everything. Each tolerance keeps its own number of cost rows.
+    void leftRightCheckWidensWithItsTolerance()
+    {
+        const Scene s = scene(QStringLiteral("teddy"));
+        const auto pair = readImagePair(s.left, s.right);
+        QVERIFY(pair);
+        MatcherParameters p = sadParameters(64, 15);
+        p.speckleWindowSize = 0;
+        const auto validWith = [&](int tolerance) {
+            p.disp12MaxDiff = tolerance;
+            SadBlockMatcher matcher(p);
+            return matcher.compute(pair->left, pair->right)->validMask();
+        };
+        const cv::Mat none = validWith(-1), one = validWith(1), five = validWith(5), all = validWith(64);
+        QCOMPARE(cv::countNonZero(one & ~five), 0);
+        QCOMPARE(cv::countNonZero(five & ~none), 0);
+        QCOMPARE(cv::countNonZero(all != none), 0);
+        QVERIFY(cv::countNonZero(five) > cv::countNonZero(one)); // the tolerance matters here
+        QVERIFY(cv::countNonZero(none) > cv::countNonZero(five));
     }
 
     void blindColumns()
