@@ -16,7 +16,7 @@ namespace stereoavoid {
 struct SadBlockMatcher::BandScratch {
     std::vector<std::int16_t> columnSums16, costs16, rightBest16;
     std::vector<std::int32_t> columnSums32, costs32, rightBest32;
-    std::vector<int> textureColumns, texture, bestIndex, candidates, rowMin, parabolaNumerator, parabolaDenominator;
+    std::vector<int> textureColumns, texture, bestIndex, candidateMin, rowMin, parabolaNumerator, parabolaDenominator;
 };
 
 // Disparities are handled in chunks of one vector of bytes (16, 32 or 64), by index

@@ -348,13 +348,13 @@ void matchBand(const SadBlockBand &band)
     s.bestIndex.resize(std::size_t(width));
     s.parabolaNumerator.resize(std::size_t(width));
     s.parabolaDenominator.resize(std::size_t(width));
-    s.candidates.resize(std::size_t(width));
+    s.candidateMin.resize(std::size_t(width));
     s.rowMin.resize(std::size_t(width));
     Cost *const sums = sumsVec.data();
     Cost *const costsBase = costsVec.data();
     Cost *const rightBest = rightVec.data();
     int *const textureColumns = s.textureColumns.data(), *const texture = s.texture.data();
-    int *const bestIndex = s.bestIndex.data(), *const candidateMin = s.candidates.data(), *const rowMin = s.rowMin.data();
+    int *const bestIndex = s.bestIndex.data(), *const candidateMin = s.candidateMin.data(), *const rowMin = s.rowMin.data();
     int *const parabolaNumerator = s.parabolaNumerator.data(), *const parabolaDenominator = s.parabolaDenominator.data();
     const auto costRow = [=](int x) { return costsBase + std::size_t(x & ringMask) * std::size_t(lanes); };
     // Right-image pixel of column c at index 0 (disparity dmax), in the padded right image.
@@ -460,7 +460,6 @@ void matchBand(const SadBlockBand &band)
         if (leftRight)
             std::fill(rightBest, rightBest + width + lanes, Cost(Kernel::kMax));
 
-        // Instantiated per (update, left-right) so that the kernel step inlines into the sweep.
         // Pixel x's winner, then the left-right candidates of the pixel whose neighbours are now
         // all decided.
         const auto finish = [=](int x) __attribute__((always_inline)) {
@@ -490,6 +489,7 @@ void matchBand(const SadBlockBand &band)
             }
             return false;
         };
+        // Instantiated per (update, left-right) so that the kernel step inlines into the sweep.
         const auto sweep = [=]<bool Update, bool LeftRight>() {
             for (int c = 0; c < width; ++c) {
                 const int x = c - half; // the block centred here now has all its column sums
