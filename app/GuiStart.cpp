@@ -7,6 +7,7 @@
 #include "core/settings/ParameterTable.h"
 #include "core/settings/SettingsCheck.h"
 #include "core/settings/SettingsJson.h"
+#include "core/stereo/Rectifier.h"
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
 #include "ui/TeleopPanel.h"
@@ -113,8 +114,7 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
         if (!window.calibration())
             return std::unexpected(StartFailure{ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"});
         Settings s = window.settings();
-        // In pixels at the processed resolution: the focal length scales with the image.
-        s.decision.threshold = window.calibration()->disparityAt(*options.thresholdMetres) / s.downscale;
+        s.decision.threshold = disparityAtDownscale(*window.calibration(), *options.thresholdMetres, s.downscale);
         if (auto reachable = checkReachable(s, 0); !reachable)
             return std::unexpected(StartFailure{ExitBadUsage, reachable.error()});
         window.applySettings(s);

@@ -14,6 +14,7 @@
 #include "core/pipeline/Pipeline.h"
 #include "core/capture/SourceFactory.h"
 #include "core/teleop/SuggestionLink.h"
+#include "core/stereo/Rectifier.h"
 
 #include <QEventLoop>
 #include <QJsonDocument>
@@ -160,9 +161,8 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
         auto read = readCalibration(calibrationFile);
         if (!read)
             return fail(badInput(read.error()));
-        // In pixels at the processed resolution: the focal length scales with the image.
         if (options.thresholdMetres)
-            settings.decision.threshold = read->disparityAt(*options.thresholdMetres) / settings.downscale;
+            settings.decision.threshold = disparityAtDownscale(*read, *options.thresholdMetres, settings.downscale);
         calibration = std::move(*read);
     } else if (options.thresholdMetres) {
         return fail(Failure{ExitBadUsage, QStringLiteral("--threshold in metres needs a calibration (--calibration) "

@@ -22,6 +22,7 @@
 #include "ui/SuggestionWidget.h"
 #include "ui/TeleopPanel.h"
 #include "core/sim/SimSource.h"
+#include "core/stereo/Rectifier.h"
 #include "ui/CameraPanel.h"
 #include "ui/CoursePanel.h"
 #include "ui/TeleopView.h"
@@ -349,9 +350,9 @@ void MainWindow::useCalibration(std::optional<StereoCalibration> calibration, co
 
 void MainWindow::updateDepthScale()
 {
-    // Disparities are in pixels at the processed size: f there is the camera's f / downscale.
+    // Disparities are in pixels at the processed size; the scale is Z d, the depth at 1 px.
     if (m_calibration)
-        m_colorBar->setDepthScale(m_calibration->focalLength() * m_calibration->baseline() / m_settings.downscale);
+        m_colorBar->setDepthScale(depthAtDownscale(*m_calibration, 1.0, m_settings.downscale));
     else
         m_colorBar->setDepthScale(std::nullopt);
 }

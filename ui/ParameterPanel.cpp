@@ -3,6 +3,7 @@
 #include "core/base/QtText.h"
 #include "core/settings/ProfileFile.h"
 #include "core/settings/SettingsCheck.h"
+#include "core/stereo/Rectifier.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -449,7 +450,7 @@ QString ParameterPanel::downscaleMessage(const Settings &before, const Settings 
                                pixels(after.decision.threshold), resolution(after.downscale));
     // Calibrated, the distance is what stays; without, the disparity scales with the image.
     if (m_calibration)
-        message += tr(" (%1 m, kept)").arg(m_calibration->depthOf(after.decision.threshold * after.downscale), 0, 'f', 2);
+        message += tr(" (%1 m, kept)").arg(depthAtDownscale(*m_calibration, after.decision.threshold, after.downscale), 0, 'f', 2);
     else
         message += tr(" (a disparity scales with the image)");
     message += tr("; search range %1 px (was %2)")
@@ -463,8 +464,7 @@ void ParameterPanel::editThresholdMetres(double metres)
     if (m_filling || !m_calibration)
         return;
     const ParameterSpec *spec = findParameter("threshold");
-    // In pixels at the processed resolution, where the focal length is 1/downscale of the camera's.
-    const double disparity = m_calibration->disparityAt(metres) / m_shown.downscale;
+    const double disparity = disparityAtDownscale(*m_calibration, metres, m_shown.downscale);
     if (!spec || !std::isfinite(disparity))
         return;
     edit(*spec, std::clamp(disparity, spec->minimum, spec->maximum));
@@ -511,7 +511,7 @@ void ParameterPanel::showMetres()
     m_thresholdMetres->setVisible(m_calibration.has_value());
     if (!m_calibration)
         return;
-    const double depth = m_calibration->depthOf(m_shown.decision.threshold * m_shown.downscale);
+    const double depth = depthAtDownscale(*m_calibration, m_shown.decision.threshold, m_shown.downscale);
     m_thresholdMetres->setValue(std::isfinite(depth) ? depth : kMaxMetres);
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/calibration/CalibrationReader.h"
 #include "core/pipeline/FrameAnalyzer.h"
+#include "core/stereo/Rectifier.h"
 
 #include <algorithm>
 #include <atomic>
@@ -31,7 +32,7 @@ std::expected<CourseRun, std::string> runCourse(const Course &course, const Eval
 
     Settings settings = options.settings;
     if (options.thresholdMetres)
-        settings.decision.threshold = calibration->disparityAt(*options.thresholdMetres) / settings.downscale; // processed px
+        settings.decision.threshold = disparityAtDownscale(*calibration, *options.thresholdMetres, settings.downscale);
     FrameAnalyzer analyzer;
     if (auto applied = analyzer.setSettings(settings); !applied)
         return std::unexpected(course.source + ": " + applied.error());

@@ -96,6 +96,16 @@ ImageSize processedSize(ImageSize camera, int downscale)
     return {(camera.width + downscale / 2) / downscale, (camera.height + downscale / 2) / downscale};
 }
 
+double disparityAtDownscale(const StereoCalibration &camera, double metres, int downscale)
+{
+    return camera.disparityAt(metres) / downscale;
+}
+
+double depthAtDownscale(const StereoCalibration &camera, double disparity, int downscale)
+{
+    return camera.depthOf(disparity * downscale);
+}
+
 std::expected<void, std::string> checkDownscale(int downscale)
 {
     if (downscale == 1 || downscale == 2 || downscale == 4)

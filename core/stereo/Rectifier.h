@@ -19,6 +19,11 @@ StereoCalibration scaledCalibration(const StereoCalibration &calibration, ImageS
 // The size a frame of the camera's size is processed at: each side divided by the factor, rounded.
 ImageSize processedSize(ImageSize camera, int downscale);
 
+// A distance as a disparity in pixels at 1/downscale of the camera's resolution, where the focal
+// length is the camera's / downscale, and a disparity there back to a distance: for T in metres.
+double disparityAtDownscale(const StereoCalibration &camera, double metres, int downscale);
+double depthAtDownscale(const StereoCalibration &camera, double disparity, int downscale);
+
 // The allowed downscale factors, and the message naming --downscale for any other.
 std::expected<void, std::string> checkDownscale(int downscale);
 
