@@ -14,6 +14,7 @@ using namespace stereoavoid;
 
 Q_DECLARE_METATYPE(stereoavoid::BayerPattern)
 Q_DECLARE_METATYPE(stereoavoid::BayerMethod)
+Q_DECLARE_METATYPE(cv::Size)
 
 namespace {
 
@@ -246,6 +247,97 @@ private slots:
         QVERIFY(held.data != left.data);
         QCOMPARE(cv::norm(held, expected, cv::NORM_INF), 0.0);
         QCOMPARE(cv::norm(left, gradient(size, 60), cv::NORM_INF), 0.0);
+    }
+
+    void bayerMinimumSizes()
+    {
+        QCOMPARE(bayerMinimumSize(BayerMethod::Nearest), cv::Size(2, 2));
+        QCOMPARE(bayerMinimumSize(BayerMethod::Bilinear), cv::Size(3, 3));
+        QCOMPARE(bayerMinimumSize(BayerMethod::HqLinear), cv::Size(5, 5));
+    }
+
+    void everySmallSize_data()
+    {
+        QTest::addColumn<QByteArray>("pattern");
+        QTest::addColumn<BayerPattern>("tile");
+        QTest::addColumn<BayerMethod>("method");
+        QTest::addColumn<cv::Size>("minimum");
+        QTest::addColumn<bool>("swap");
+        const struct {
+            const char *name;
+            BayerPattern tile;
+        } patterns[] = {{"YYYY", BayerPattern::Mono},
+                        {"RGGB", BayerPattern::RGGB},
+                        {"GBRG", BayerPattern::GBRG},
+                        {"GRBG", BayerPattern::GRBG},
+                        {"BGGR", BayerPattern::BGGR}};
+        // libdc1394's loops need a column and a row inside the border each method leaves black
+        // (nearest: right and bottom, bilinear: 1 all round, HQ linear: 2 all round).
+        const struct {
+            const char *name;
+            BayerMethod method;
+            cv::Size minimum;
+        } methods[] = {{"nearest", BayerMethod::Nearest, {2, 2}},
+                       {"bilinear", BayerMethod::Bilinear, {3, 3}},
+                       {"HQ linear", BayerMethod::HqLinear, {5, 5}}};
+        for (const auto &p : patterns) {
+            for (const auto &m : methods) {
+                for (const bool swap : {false, true}) {
+                    const cv::Size minimum = p.tile == BayerPattern::Mono ? cv::Size(1, 1) : m.minimum;
+                    QTest::addRow("%s, %s%s", p.name, m.name, swap ? ", left first" : "")
+                        << QByteArray(p.name) << p.tile << m.method << minimum << swap;
+                }
+            }
+        }
+    }
+
+    // Every frame from 1x1 to 16x40 either decodes to the uniform scene it shows, edges included,
+    // or is refused with its size and the minimum; none may run libdc1394 past its buffers
+    // (HQ linear once wrote through the heap at heights 2 and 3, and at widths 2 to 4).
+    void everySmallSize()
+    {
+        QFETCH(QByteArray, pattern);
+        QFETCH(BayerPattern, tile);
+        QFETCH(BayerMethod, method);
+        QFETCH(cv::Size, minimum);
+        QFETCH(bool, swap);
+        const cv::Vec3b red(0, 0, 255);
+        const cv::Vec3b blue(255, 0, 0);
+        const bool mono = tile == BayerPattern::Mono;
+        BumblebeeDecodeOptions options;
+        options.pattern = tile;
+        options.method = method;
+        options.swapLeftRight = swap;
+        BumblebeeScratch scratch;
+        for (int width = 1; width <= 16; ++width) {
+            for (int height = 1; height <= 40; ++height) {
+                const cv::Size size(width, height);
+                const cv::Mat leftScene = mono ? gradient(size, 3) : mosaicOf(pattern.constData(), red, size);
+                const cv::Mat rightScene = mono ? gradient(size, 90) : mosaicOf(pattern.constData(), blue, size);
+                const auto bytes = swap ? interleave(leftScene, rightScene) : interleave(rightScene, leftScene);
+                // Fresh outputs each time, allocated to the exact size.
+                cv::Mat left, right;
+                const auto decoded = decodeBumblebeeFrame(bytes, size, options, scratch, left, right);
+                const QByteArray where = QByteArray::number(width) + "x" + QByteArray::number(height);
+                if (width < minimum.width || height < minimum.height) {
+                    QVERIFY2(!decoded, where.constData());
+                    const QString message = QString::fromStdString(decoded.error());
+                    QVERIFY2(message.contains(QString::fromLatin1(where)), qPrintable(message));
+                    QVERIFY2(message.contains(QStringLiteral("%1x%2").arg(minimum.width).arg(minimum.height)),
+                             qPrintable(message));
+                    continue;
+                }
+                QVERIFY2(decoded, (where + ": " + (decoded ? "" : decoded.error().c_str())).constData());
+                QCOMPARE(left.size(), size);
+                if (mono) {
+                    QVERIFY2(cv::norm(left, leftScene, cv::NORM_INF) == 0.0, where.constData());
+                    QVERIFY2(cv::norm(right, rightScene, cv::NORM_INF) == 0.0, where.constData());
+                } else {
+                    QVERIFY2(maxDeviation(left, red) == 0, where.constData());
+                    QVERIFY2(maxDeviation(right, blue) == 0, where.constData());
+                }
+            }
+        }
     }
 
     void badInput_data()

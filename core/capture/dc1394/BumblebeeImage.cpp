@@ -1,9 +1,12 @@
 #include "core/capture/dc1394/BumblebeeImage.h"
 
+#include "core/base/SizeText.h"
+
 #include <dc1394/conversions.h>
 #include <dc1394/utils.h>
 
 #include <cstring>
+#include <limits>
 
 namespace stereoavoid {
 
@@ -90,6 +93,29 @@ void replicateBorder(cv::Mat &image, Border border)
 
 } // namespace
 
+cv::Size bayerMinimumSize(BayerMethod method)
+{
+    // libdc1394 2.2 walks the columns and rows inside the border it leaves black: with no column
+    // inside, a row's pointers drift past the buffer; with fewer rows than the border, the row
+    // loop runs on through the heap. Below these sizes every pixel is border anyway.
+    switch (method) {
+    case BayerMethod::Nearest: return {2, 2};
+    case BayerMethod::Bilinear: return {3, 3};
+    case BayerMethod::HqLinear: return {5, 5};
+    }
+    return {5, 5};
+}
+
+std::string_view toString(BayerMethod method)
+{
+    switch (method) {
+    case BayerMethod::Nearest: return "nearest";
+    case BayerMethod::Bilinear: return "bilinear";
+    case BayerMethod::HqLinear: return "HQ linear";
+    }
+    return "unknown";
+}
+
 std::optional<BayerPattern> bayerPatternFromRegister(std::uint32_t value)
 {
     switch (value) {
@@ -140,8 +166,17 @@ std::expected<void, std::string> decodeBumblebeeFrame(std::span<const std::uint8
                                + std::to_string(2 * pixels) + " for " + std::to_string(width) + "x"
                                + std::to_string(height) + " 16-bit pixels");
     }
-    if (options.pattern != BayerPattern::Mono && (width < 2 || height < 2))
-        return std::unexpected(std::string("Bumblebee2 colour frame smaller than one Bayer tile"));
+    // libdc1394 indexes the frame with int: 2 bytes a pixel to de-interlace, 3 to demosaic.
+    if (3 * pixels > std::size_t(std::numeric_limits<int>::max()))
+        return std::unexpected("Bumblebee2 frame of " + sizeText(size) + " pixels is larger than libdc1394 can index");
+    if (options.pattern != BayerPattern::Mono) {
+        const cv::Size minimum = bayerMinimumSize(options.method);
+        if (size.width < minimum.width || size.height < minimum.height) {
+            return std::unexpected("Bumblebee2 colour frame of " + sizeText(size) + " pixels is smaller than the "
+                                   + sizeText(minimum) + " that " + std::string(toString(options.method))
+                                   + " demosaicing needs");
+        }
+    }
 
     scratch.deinterlaced.resize(2 * pixels);
     // The library takes a non-const source but only reads it. It treats the frame as a byte

@@ -25,6 +25,11 @@ std::string_view toString(BayerPattern pattern);
 // libdc1394's demosaicing methods that suit a live stream (the slower ones add nothing for SAD).
 enum class BayerMethod { Nearest, Bilinear, HqLinear };
 
+// The smallest frame (per camera) each method decodes: one interpolated pixel inside the border
+// libdc1394 leaves black. Smaller frames would make libdc1394 run past its buffers.
+cv::Size bayerMinimumSize(BayerMethod method);
+std::string_view toString(BayerMethod method);
+
 struct BumblebeeDecodeOptions {
     BayerPattern pattern = BayerPattern::Mono; // Mono: MONO16 data, two grey images
     // In Point Grey's little-endian order the right camera is in the first byte of each 16-bit
@@ -42,7 +47,8 @@ struct BumblebeeScratch {
 // Splits one Bumblebee2 frame of width x height 16-bit pixels (each holding one byte of each
 // camera) into the left and right 8-bit images with dc1394_deinterlace_stereo, then demosaics
 // each half on its own with dc1394_bayer_decoding_8bit: BGR for colour, grey for Mono. The edge
-// pixels the demosaicing leaves black repeat their nearest interpolated neighbour.
+// pixels the demosaicing leaves black repeat their nearest interpolated neighbour. A colour frame
+// smaller than bayerMinimumSize(method) is refused.
 //
 // `left` and `right` are reused when they already have the size and type and nobody else holds
 // their pixels; a Mat still shared with a consumer is left alone and replaced by a new one, so a
