@@ -86,7 +86,7 @@ int runOnDisparityMap(const RunOptions &options, QTextStream &out, QTextStream &
         return f.exitCode;
     };
     const std::string path = options.disparityFile->toStdString();
-    auto map = readDisparityMap(path, options.settings.disparityEncoding);
+    auto map = readDisparityMap(path, options.settings.disparityFileEncoding());
     if (!map)
         return fail(badInput(map.error()));
     const DecisionParameters parameters = options.settings.decisionParameters();
@@ -236,17 +236,18 @@ int runHeadless(const RunOptions &options, QTextStream &out, QTextStream &err, c
             finish(ExitDone);
     });
     QObject::connect(&pipeline, &Pipeline::errorOccurred, &loop, [&](const QString &message) {
-        if (!pipeline.isRunning())
-            return;
-        if (live) {
+        if (live && pipeline.isRunning())
             err << "stereo-avoid: " << message << Qt::endl; // a camera that stalls or reconnects: keep going
-            return;
-        }
-        finish(fail(Failure{ExitBadInput, message}));
     });
     QObject::connect(&pipeline, &Pipeline::recordingStopped, &loop,
                      [&](const QString &message) { err << "stereo-avoid: " << message << Qt::endl; });
-    SourceEndWatch sourceEnd(pipeline, [&] { finish(ExitDone); });
+    // Over files an error ends the run, once every frame before it is reported.
+    SourceEndWatch sourceEnd(
+        pipeline,
+        [&](const std::optional<QString> &failure) {
+            finish(failure ? fail(Failure{ExitBadInput, *failure}) : int(ExitDone));
+        },
+        /*errorsEndTheRun*/ !live);
     if (auto set = link.setOptions(options.teleop()); !set)
         return fail(Failure{ExitBadUsage, QStringLiteral("--stale-ms: ") + QString::fromStdString(set.error())});
     pipeline.start();

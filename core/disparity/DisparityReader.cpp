@@ -1,10 +1,13 @@
 #include "core/disparity/DisparityReader.h"
 
+#include "core/base/SizeText.h"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -47,11 +50,51 @@ void toPixels(const cv::Mat &stored, const DisparityEncoding &encoding, cv::Mat1
         float *out = pixels.ptr<float>(y);
         for (int x = 0; x < stored.cols; ++x) {
             const double value = static_cast<double>(in[x]);
-            out[x] = (!std::isfinite(value) || value == encoding.invalidValue)
+            const float d = static_cast<float>(value * inverse);
+            // A negative PFM value would otherwise count as a valid, very far disparity.
+            out[x] = (!std::isfinite(value) || value == encoding.invalidValue || !std::isfinite(d)
+                      || d < encoding.minDisparity)
                 ? nan
-                : static_cast<float>(value * inverse);
+                : d;
         }
     }
+}
+
+// A binary PGM's header gives its size; its data is checked to be all there before OpenCV
+// allocates for it (it would read a short file as an empty image, or a huge header as gigabytes).
+std::expected<void, std::string> checkBinaryPgm(std::span<const std::uint8_t> bytes, const std::string &name)
+{
+    std::size_t at = 2;
+    long long fields[3] = {0, 0, 0}; // width, height, largest value
+    for (long long &field : fields) {
+        for (;;) {
+            while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at])))
+                ++at;
+            if (at >= bytes.size() || bytes[at] != '#')
+                break;
+            while (at < bytes.size() && bytes[at] != '\n')
+                ++at;
+        }
+        const char *begin = reinterpret_cast<const char *>(bytes.data()) + at;
+        const char *end = reinterpret_cast<const char *>(bytes.data()) + bytes.size();
+        const auto [ptr, ec] = std::from_chars(begin, end, field);
+        if (ec != std::errc() || ptr == begin)
+            return std::unexpected(name + ": PGM header has no valid width, height and largest value");
+        at += static_cast<std::size_t>(ptr - begin);
+    }
+    const auto [width, height, largest] = fields;
+    if (width <= 0 || height <= 0 || width > kLargestImageSide || height > kLargestImageSide || largest <= 0
+        || largest > 65535)
+        return std::unexpected(name + ": PGM header " + std::to_string(width) + "x" + std::to_string(height) + ", largest value "
+                               + std::to_string(largest) + ", is out of range (sides 1 to "
+                               + std::to_string(kLargestImageSide) + ", largest value 1 to 65535)");
+    ++at; // the single white-space character that ends the header
+    const std::size_t needed = static_cast<std::size_t>(width * height) * (largest > 255 ? 2 : 1);
+    const std::size_t data = bytes.size() - std::min(at, bytes.size());
+    if (data < needed)
+        return std::unexpected(name + ": truncated PGM (" + std::to_string(data) + " bytes of data, "
+                               + std::to_string(needed) + " needed)");
+    return {};
 }
 
 bool isPfm(std::span<const std::uint8_t> bytes)
@@ -83,7 +126,7 @@ std::expected<cv::Mat, std::string> decodePfm(std::span<const std::uint8_t> byte
     const bool heightOk = !h.empty() && *end == '\0';
     const double scale = std::strtod(scaleText.c_str(), &end);
     const bool scaleOk = !scaleText.empty() && *end == '\0' && std::isfinite(scale) && scale != 0.0;
-    if (!widthOk || !heightOk || width <= 0 || height <= 0 || width > 65535 || height > 65535)
+    if (!widthOk || !heightOk || width <= 0 || height <= 0 || width > kLargestImageSide || height > kLargestImageSide)
         return std::unexpected(name + ": PFM header has no valid width and height");
     if (!scaleOk)
         return std::unexpected(name + ": PFM header has no valid scale (its sign gives the byte order)");
@@ -117,10 +160,17 @@ std::expected<DisparityMap, std::string> decodeDisparityMap(std::span<const std:
 {
     if (!(encoding.scale > 0.0))
         return failure(name, "the disparity scale must be greater than 0");
+    if (!std::isfinite(encoding.minDisparity))
+        return failure(name, "the minimum disparity must be a finite number");
     if (bytes.empty())
         return failure(name, "the file is empty");
     if (startsWith(bytes, kPngSignature) && !endsWith(bytes, kPngEnd))
         return failure(name, "truncated PNG (the file ends before its IEND chunk)");
+
+    if (bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] == '5' && std::isspace(static_cast<unsigned char>(bytes[2]))) {
+        if (auto pgm = checkBinaryPgm(bytes, name); !pgm)
+            return std::unexpected(pgm.error());
+    }
 
     cv::Mat stored;
     if (isPfm(bytes)) {

@@ -20,6 +20,15 @@ struct Settings {
     // them in their "camera" object, recordings and the last run's settings do not.
     CameraSettings camera;
 
+    // How to read a map file: with the search range's smallest disparity, below which a stored
+    // value is no disparity.
+    DisparityEncoding disparityFileEncoding() const
+    {
+        DisparityEncoding e = disparityEncoding;
+        e.minDisparity = matcher.range.minDisparity;
+        return e;
+    }
+
     // The decision parameters with the search range's largest disparity filled in.
     DecisionParameters decisionParameters() const
     {

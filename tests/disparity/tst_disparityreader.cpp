@@ -103,6 +103,99 @@ private slots:
         QCOMPARE(double(map->pixels(0, 1)), 0.0); // 0 is a real disparity when 255 marks invalid
     }
 
+    // Below the search range's smallest disparity nothing can be a match: invalid in every format,
+    // the minimum compared after the scale.
+    void belowMinimumIsInvalid_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("depth");
+        QTest::newRow("8-bit PNG") << "low8.png" << CV_8U;
+        QTest::newRow("16-bit PNG") << "low16.png" << CV_16U;
+        QTest::newRow("8-bit PGM") << "low8.pgm" << CV_8U;
+        QTest::newRow("16-bit PGM") << "low16.pgm" << CV_16U;
+        QTest::newRow("PFM") << "low.pfm" << CV_32F;
+    }
+
+    void belowMinimumIsInvalid()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, depth);
+        // Stored 7, 8, 40 and 3 at scale 4: 1.75, 2, 10 and 0.75 px; minimum 2 px.
+        cv::Mat1f values(1, 4);
+        values << 7.0f, 8.0f, 40.0f, 3.0f;
+        const std::string path = m_dir.filePath(name).toStdString();
+        if (depth == CV_32F) {
+            writePfm(path, values, true);
+        } else {
+            cv::Mat stored;
+            values.convertTo(stored, depth);
+            QVERIFY(cv::imwrite(path, stored));
+        }
+        const auto map = readDisparityMap(path, DisparityEncoding{4.0, 0.0, 2.0});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QVERIFY(std::isnan(map->pixels(0, 0)));
+        QCOMPARE(double(map->pixels(0, 1)), 2.0); // the minimum itself is a disparity
+        QCOMPARE(double(map->pixels(0, 2)), 10.0);
+        QVERIFY(std::isnan(map->pixels(0, 3)));
+        QCOMPARE(cv::countNonZero(map->validMask()), 2);
+    }
+
+    void negativePfmValues_data()
+    {
+        QTest::addColumn<double>("minimum");
+        QTest::addColumn<int>("valid");
+        QTest::addColumn<double>("minusFive");
+        // Row 0 is -5 throughout, row 1 holds a -300 region beside 0 and 30.
+        QTest::newRow("minimum 0 (default): every negative value is invalid") << 0.0 << 2 << qQNaN();
+        QTest::newRow("minimum -16: -5 is a disparity, -300 is not") << -16.0 << 6 << -5.0;
+    }
+
+    // A negative value once counted as a valid disparity: an all -5 map had window means of -5,
+    // and a -300 region made `mean` choose its window.
+    void negativePfmValues()
+    {
+        QFETCH(double, minimum);
+        QFETCH(int, valid);
+        QFETCH(double, minusFive);
+        cv::Mat1f image(2, 4, -5.0f);
+        image(1, 0) = -300.0f;
+        image(1, 1) = -300.0f;
+        image(1, 2) = 0.0f;
+        image(1, 3) = 30.0f;
+        const std::string path = file("negative.pfm");
+        writePfm(path, image, true);
+        DisparityEncoding encoding;
+        encoding.invalidValue = -1.0; // so that 0 is a disparity here
+        encoding.minDisparity = minimum;
+        const auto map = readDisparityMap(path, encoding);
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QCOMPARE(cv::countNonZero(map->validMask()), valid);
+        for (int x = 0; x < 4; ++x) {
+            if (std::isnan(minusFive))
+                QVERIFY(std::isnan(map->pixels(0, x)));
+            else
+                QCOMPARE(double(map->pixels(0, x)), minusFive);
+        }
+        QVERIFY(std::isnan(map->pixels(1, 0)));
+        QVERIFY(std::isnan(map->pixels(1, 1)));
+        QCOMPARE(double(map->pixels(1, 2)), 0.0);
+        QCOMPARE(double(map->pixels(1, 3)), 30.0);
+    }
+
+    // A finite stored value whose disparity overflows a float is no disparity either.
+    void scaledToInfinityIsInvalid()
+    {
+        cv::Mat1f image(1, 3, 3.0e38f);
+        image(0, 1) = 12.0f;
+        const std::string path = file("huge.pfm");
+        writePfm(path, image, false);
+        const auto map = readDisparityMap(path, DisparityEncoding{0.5, 0.0});
+        QVERIFY2(map, map ? "" : map.error().c_str());
+        QVERIFY(std::isnan(map->pixels(0, 0)));
+        QCOMPARE(double(map->pixels(0, 1)), 24.0);
+        QCOMPARE(cv::countNonZero(map->validMask()), 1);
+    }
+
     void pfmRowsBottomToTop_data()
     {
         QTest::addColumn<bool>("littleEndian");
@@ -199,6 +292,65 @@ private slots:
         cv::minMaxLoc(map->pixels, &lo, &hi, nullptr, nullptr, map->validMask());
         QCOMPARE(lo, 12.5); // the data set's documented range
         QCOMPARE(hi, 52.75);
+    }
+
+    // A map file cut anywhere is refused naming the file, and one with bytes overwritten is read
+    // or refused naming it: never a throw, never a partly filled map.
+    void truncatedAndGarbage_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("depth");
+        QTest::newRow("8-bit PNG") << "cut8.png" << CV_8U;
+        QTest::newRow("16-bit PNG") << "cut16.png" << CV_16U;
+        QTest::newRow("8-bit PGM") << "cut8.pgm" << CV_8U;
+        QTest::newRow("16-bit PGM") << "cut16.pgm" << CV_16U;
+        QTest::newRow("PFM") << "cut.pfm" << CV_32F;
+    }
+
+    void truncatedAndGarbage()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, depth);
+        cv::Mat1f values(5, 7);
+        cv::randu(values, 1.0f, 200.0f);
+        const std::string path = m_dir.filePath(name).toStdString();
+        if (depth == CV_32F) {
+            writePfm(path, values, true);
+        } else {
+            cv::Mat stored;
+            values.convertTo(stored, depth);
+            QVERIFY(cv::imwrite(path, stored));
+        }
+        const std::string whole = readAll(path);
+        QVERIFY(readDisparityMap(path, DisparityEncoding{}));
+        for (std::size_t cut = 0; cut < whole.size(); ++cut) {
+            writeBytes(path, whole.substr(0, cut));
+            const auto map = readDisparityMap(path, DisparityEncoding{});
+            QVERIFY2(!map, qPrintable(QStringLiteral("cut at byte %1 was read").arg(cut)));
+            QVERIFY2(QString::fromStdString(map.error()).startsWith(QString::fromStdString(path)), map.error().c_str());
+        }
+        cv::RNG rng(11);
+        for (int round = 0; round < 100; ++round) {
+            std::string garbage = whole;
+            for (int i = 0; i < 3; ++i)
+                garbage[std::size_t(rng.uniform(0, int(garbage.size())))] = static_cast<char>(rng.uniform(0, 256));
+            writeBytes(path, garbage);
+            const auto map = readDisparityMap(path, DisparityEncoding{});
+            QVERIFY2(map || QString::fromStdString(map.error()).startsWith(QString::fromStdString(path)),
+                     map ? "" : map.error().c_str());
+        }
+    }
+
+    void hugePgmHeaderIsRefusedBeforeReading()
+    {
+        const std::string path = file("huge.pgm");
+        writeBytes(path, "P5\n# a header only\n30000 30000\n65535\n");
+        const auto map = readDisparityMap(path, DisparityEncoding{});
+        QVERIFY(!map);
+        QVERIFY2(QString::fromStdString(map.error()).contains("truncated PGM (0 bytes of data, 1800000000 needed)"),
+                 map.error().c_str());
+        writeBytes(path, "P5 70000 2 255\n");
+        QVERIFY(!readDisparityMap(path, DisparityEncoding{}));
     }
 
     void badFiles_data()
