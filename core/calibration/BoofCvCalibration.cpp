@@ -19,10 +19,21 @@ Expected<BoofCamera> readBoofCamera(const cv::FileNode &root, const std::string 
     const cv::FileNode pinhole = child(node, "pinhole");
     if (!pinhole.isMap())
         return fail(file, "'" + side + "' has no 'pinhole' parameters");
+    // BoofCV writes the model and, for pinhole_radial_tangential, every distortion term: one that
+    // is missing means a file cut short, not a camera without distortion.
     const cv::FileNode modelNode = child(node, "model");
     const std::string model = modelNode.isString() ? static_cast<std::string>(modelNode) : std::string();
-    if (!model.empty() && model != "pinhole_radial_tangential" && model != "pinhole")
+    if (model.empty())
+        return fail(file, "'" + side + ".model' is missing (pinhole_radial_tangential or pinhole)");
+    if (model != "pinhole_radial_tangential" && model != "pinhole")
         return fail(file, "'" + side + "' camera model '" + model + "' is not supported (pinhole_radial_tangential)");
+    if (model == "pinhole_radial_tangential") {
+        const cv::FileNode terms = child(node, "radial_tangential");
+        for (const char *key : {"radial", "t1", "t2"}) {
+            if (!has(terms, key))
+                return fail(file, "'" + side + ".radial_tangential." + key + "' is missing");
+        }
+    }
 
     BoofCamera cam;
     const std::string prefix = side + ".pinhole.";
@@ -41,10 +52,10 @@ Expected<BoofCamera> readBoofCamera(const cv::FileNode &root, const std::string 
             return std::unexpected(v.error());
         skew = *v;
     }
-    auto w = integer(child(pinhole, "width"), file, prefix + "width");
+    auto w = integer(child(pinhole, "width"), file, prefix + "width", 1, kLargestImageSide);
     if (!w)
         return std::unexpected(w.error());
-    auto h = integer(child(pinhole, "height"), file, prefix + "height");
+    auto h = integer(child(pinhole, "height"), file, prefix + "height", 1, kLargestImageSide);
     if (!h)
         return std::unexpected(h.error());
     if (*w <= 0 || *h <= 0)

@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -75,6 +79,42 @@ std::string indentSequences(const std::string &text)
     return out;
 }
 
+// FileStorage keeps whole numbers in an int and wraps larger ones round (3000000000 reads as
+// -1294967296), so they are found in the text first: the line of the first digit run, outside
+// a comment, that is a whole number (not part of a real or a word) beyond 32 bits.
+std::optional<std::pair<int, std::string>> wideInteger(const std::string &text)
+{
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    const auto wordy = [&](char c) { return digit(c) || std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+    int line = 1;
+    bool comment = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+            comment = false;
+            continue;
+        }
+        if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1]))))
+            comment = true;
+        if (comment || !digit(c) || (i > 0 && (wordy(text[i - 1]) || text[i - 1] == '+')))
+            continue;
+        std::size_t end = i;
+        while (end < text.size() && digit(text[end]))
+            ++end;
+        const bool negative = i > 0 && text[i - 1] == '-' && (i == 1 || !wordy(text[i - 2]));
+        const std::size_t begin = negative ? i - 1 : i;
+        if (end - i > 9 && (end == text.size() || (!wordy(text[end]) && text[end] != 'e' && text[end] != 'E'))) {
+            long long value = 0;
+            const auto [ptr, ec] = std::from_chars(text.data() + begin, text.data() + end, value);
+            if (ec != std::errc() || value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+                return std::pair{line, text.substr(begin, end - begin)};
+        }
+        i = end - 1;
+    }
+    return std::nullopt;
+}
+
 // OpenCV reports YAML errors as "(line): what" in the exception's function field; give the line
 // of the user's file (not counting a header added in memory).
 std::string parserMessage(const cv::Exception &e, int addedLines)
@@ -107,6 +147,31 @@ std::string matrixSizeText(int rows, int cols)
     return std::to_string(rows) + "x" + std::to_string(cols);
 }
 
+namespace {
+
+// The first line that is not blank, a comment, a directive or a document start begins a list.
+bool topLevelIsList(const std::string &text)
+{
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        const std::size_t content = text.find_first_not_of(" \t\r", at);
+        if (content < end) {
+            const char c = text[content];
+            const bool skipped = c == '#' || (content == at && c == '%')
+                || (content == at && text.compare(at, 3, "---") == 0
+                    && text.find_first_not_of(" \t\r", at + 3) >= end);
+            if (!skipped)
+                return c == '-' && (content + 1 >= end || text[content + 1] == ' ' || text[content + 1] == '\t'
+                                    || text[content + 1] == '\r');
+        }
+        at = end + 1;
+    }
+    return false;
+}
+
+} // namespace
+
 Expected<cv::FileStorage> openStorage(const std::string &file)
 {
     std::error_code ec;
@@ -124,6 +189,15 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
     const std::size_t first = text.find_first_not_of(" \t\r\n");
     if (first == std::string::npos)
         return fail(file, "file is empty");
+    if (const auto wide = wideInteger(text))
+        return fail(file, "line " + std::to_string(wide->first) + ": " + wide->second
+                              + " is too large for a whole number (32 bits at most)");
+
+    // A calibration is a map of fields. A list at the top is refused here: OpenCV 4.6's YAML
+    // parser never returns on some of them (an indented list, then a word at column 0, then
+    // another item), which would freeze the program on a broken file.
+    if (text[first] != '<' && text[first] != '{' && topLevelIsList(text))
+        return fail(file, "is a list at its top level, not a map of calibration fields");
 
     // FileStorage recognises YAML only by its "%YAML:1.0" header (ROS and BoofCV write none), so
     // the header is added in memory. XML and JSON are recognised as they are.
@@ -175,11 +249,15 @@ Expected<double> number(const cv::FileNode &node, const std::string &file, const
     return value;
 }
 
-Expected<int> integer(const cv::FileNode &node, const std::string &file, const std::string &key)
+Expected<int> integer(const cv::FileNode &node, const std::string &file, const std::string &key, int low, int high)
 {
     if (!node.isInt())
         return fail(file, "'" + key + "' is missing or not an integer");
-    return static_cast<int>(node);
+    const int value = static_cast<int>(node);
+    if (value < low || value > high)
+        return fail(file, "'" + key + "' is " + std::to_string(value) + ", not within " + std::to_string(low) + ".."
+                              + std::to_string(high));
+    return value;
 }
 
 Expected<cv::Mat> denseMatrix(const cv::FileNode &root, const std::string &file, const char *key,
@@ -190,6 +268,19 @@ Expected<cv::Mat> denseMatrix(const cv::FileNode &root, const std::string &file,
         return fail(file, std::string("no '") + key + "' matrix (" + expected + ")");
     if (!node.isMap() || !has(node, "rows") || !has(node, "cols") || !has(node, "data"))
         return fail(file, std::string("'") + key + "' is not a matrix (" + expected + ")");
+
+    // The sizes are checked against the data before anything is allocated for them (a matrix of
+    // several channels holds rows x cols x channels values, refused below).
+    auto rows = integer(node["rows"], file, std::string(key) + ".rows", 0, kLargestImageSide);
+    if (!rows)
+        return std::unexpected(rows.error());
+    auto cols = integer(node["cols"], file, std::string(key) + ".cols", 0, kLargestImageSide);
+    if (!cols)
+        return std::unexpected(cols.error());
+    const cv::FileNode data = node["data"];
+    const std::size_t values = static_cast<std::size_t>(*rows) * static_cast<std::size_t>(*cols);
+    if (!data.isSeq() || data.size() < values || (!has(node, "dt") && data.size() != values))
+        return fail(file, std::string("'") + key + "' data does not hold " + matrixSizeText(*rows, *cols) + " values");
 
     cv::Mat m;
     if (has(node, "dt")) {
@@ -202,16 +293,6 @@ Expected<cv::Mat> denseMatrix(const cv::FileNode &root, const std::string &file,
             return fail(file, std::string("'") + key + "' has " + std::to_string(m.channels()) + " channels");
         m.convertTo(m, CV_64F);
     } else {
-        auto rows = integer(node["rows"], file, std::string(key) + ".rows");
-        auto cols = integer(node["cols"], file, std::string(key) + ".cols");
-        if (!rows)
-            return std::unexpected(rows.error());
-        if (!cols)
-            return std::unexpected(cols.error());
-        const cv::FileNode data = node["data"];
-        if (*rows < 0 || *cols < 0 || !data.isSeq()
-            || data.size() != static_cast<std::size_t>(*rows) * static_cast<std::size_t>(*cols))
-            return fail(file, std::string("'") + key + "' data does not hold " + matrixSizeText(*rows, *cols) + " values");
         m = cv::Mat::zeros(*rows, *cols, CV_64F);
         int i = 0;
         for (const cv::FileNode &value : data) {
@@ -249,8 +330,8 @@ Expected<ImageSize> imageSizeIn(const cv::FileNode &root, const std::string &fil
 {
     ImageSize size;
     if (has(root, "image_width") || has(root, "image_height")) {
-        auto w = integer(child(root, "image_width"), file, "image_width");
-        auto h = integer(child(root, "image_height"), file, "image_height");
+        auto w = integer(child(root, "image_width"), file, "image_width", 0, kLargestImageSide);
+        auto h = integer(child(root, "image_height"), file, "image_height", 0, kLargestImageSide);
         if (!w)
             return std::unexpected(w.error());
         if (!h)
@@ -261,9 +342,15 @@ Expected<ImageSize> imageSizeIn(const cv::FileNode &root, const std::string &fil
             const cv::FileNode node = child(root, key);
             if (node.empty())
                 continue;
-            if (!node.isSeq() || node.size() != 2 || !node[0].isInt() || !node[1].isInt())
+            if (!node.isSeq() || node.size() != 2)
                 return fail(file, std::string("'") + key + "' must be [width, height]");
-            size = {static_cast<int>(node[0]), static_cast<int>(node[1])};
+            auto w = integer(node[0], file, std::string(key) + "[0] (width)", 0, kLargestImageSide);
+            if (!w)
+                return std::unexpected(w.error());
+            auto h = integer(node[1], file, std::string(key) + "[1] (height)", 0, kLargestImageSide);
+            if (!h)
+                return std::unexpected(h.error());
+            size = {*w, *h};
             break;
         }
     }

@@ -29,7 +29,8 @@ std::string matrixSizeText(int rows, int cols);
 
 // The file as a FileStorage: YAML with or without OpenCV's "%YAML:1.0" header and with
 // indentless sequences (as ROS and BoofCV write it), XML or JSON. Errors say whether it is
-// missing, a folder, unreadable, empty or not parsable (with the line of the file).
+// missing, a folder, unreadable, empty or not parsable (with the line of the file), or holds a
+// whole number that does not fit in 32 bits (FileStorage would wrap it round silently).
 Expected<cv::FileStorage> openStorage(const std::string &file);
 
 // FileNode::operator[] asserts on non-maps: look children up safely.
@@ -37,7 +38,8 @@ cv::FileNode child(const cv::FileNode &node, const char *key);
 bool has(const cv::FileNode &node, const char *key);
 
 Expected<double> number(const cv::FileNode &node, const std::string &file, const std::string &key);
-Expected<int> integer(const cv::FileNode &node, const std::string &file, const std::string &key);
+// A whole number in [low, high]; the error names the key and the range.
+Expected<int> integer(const cv::FileNode &node, const std::string &file, const std::string &key, int low, int high);
 
 // A dense matrix, either OpenCV's `!!opencv-matrix` {rows cols dt data} or ROS's {rows cols data};
 // CV_64F, one channel, finite.

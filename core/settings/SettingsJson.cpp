@@ -33,9 +33,14 @@ std::expected<std::string, std::string> toText(const ParameterSpec &spec, const 
             return std::unexpected(std::string("is not a number"));
         return spec.format(ParameterValue(value.toDouble()));
     case ParameterKind::Choice:
-        // A number among the choices ("downscale": 2) reads as its text.
-        if (value.isDouble() && value.toDouble() == std::floor(value.toDouble()))
-            return std::to_string(static_cast<long long>(value.toDouble()));
+        // A number among the choices ("downscale": 2) reads as its text; one too large for a
+        // whole number is no choice (and must not reach the cast).
+        if (value.isDouble()) {
+            const double number = value.toDouble();
+            if (number != std::floor(number) || std::abs(number) > 1e15)
+                return std::unexpected(spec.format(ParameterValue(number)) + " is not one of " + spec.allowed());
+            return std::to_string(static_cast<long long>(number));
+        }
         if (!value.isString())
             return std::unexpected(std::string("is not a string"));
         return value.toString().toStdString();

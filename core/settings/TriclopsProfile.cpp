@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace stereoavoid {
 
 namespace {
 
-int roundUpTo16(int n)
+int roundUpTo16(long long n)
 {
-    return std::max(16, (n + 15) / 16 * 16);
+    return static_cast<int>(std::clamp<long long>((n + 15) / 16 * 16, 16, std::numeric_limits<int>::max() / 16 * 16));
 }
 
 int oddWithin(int n, int low, int high)
@@ -26,7 +27,12 @@ Settings triclopsProfile(const TriclopsCalibration &calibration, const Settings 
     Settings s = base;
     const TriclopsStereoSettings &t = calibration.stereo;
     const double scale = frameWidth > 0 && t.resolution.width > 0 ? double(frameWidth) / t.resolution.width : 1.0;
-    const auto scaled = [scale](int v) { return static_cast<int>(std::lround(v * scale)); };
+    // The reader bounds the stored values by the processing width, so that scaled they stay
+    // within the frame's; the clamp only keeps a width given here from overflowing.
+    const auto scaled = [scale](int v) {
+        return static_cast<int>(std::clamp<long long>(std::llround(v * scale), std::numeric_limits<int>::min() / 2,
+                                                      std::numeric_limits<int>::max() / 2));
+    };
 
     MatcherParameters &m = s.matcher;
     if (m.kind == MatcherKind::SemiGlobal) {
@@ -38,7 +44,7 @@ Settings triclopsProfile(const TriclopsCalibration &calibration, const Settings 
     }
     m.range.minDisparity = scaled(t.minDisparity);
     // Triclops searches min..max inclusive: our range must reach max, so min + num - 1 >= max.
-    m.range.numDisparities = roundUpTo16(scaled(t.maxDisparity) - m.range.minDisparity + 1);
+    m.range.numDisparities = roundUpTo16(static_cast<long long>(scaled(t.maxDisparity)) - m.range.minDisparity + 1);
     m.blockSize = oddWithin(scaled(t.stereoMaskSize), 5, 255);
     m.preFilterType = t.edgeCorrelation ? PreFilter::XSobel : PreFilter::NormalizedResponse;
     if (t.edgeMaskSize > 0)

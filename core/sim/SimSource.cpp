@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QStandardPaths>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace stereoavoid {
@@ -50,7 +51,9 @@ std::expected<void, std::string> SimSource::openDevice()
         m_closing = false;
         m_delivered = m_drivenFrame = m_discardDriveOf = -1;
     }
-    m_clock.setPeriod(m_options.paced ? std::chrono::microseconds(static_cast<long long>(1e6 / course.robot.rateHz))
+    // A course may give any positive rate: a period beyond a day is as good as none coming.
+    const double periodUs = std::min(1e6 / course.robot.rateHz, 86400e6);
+    m_clock.setPeriod(m_options.paced ? std::chrono::microseconds(static_cast<long long>(periodUs))
                                       : std::chrono::microseconds(0));
     m_clock.restart();
     reportStatus(SourceState::Streaming);

@@ -12,6 +12,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace stereoavoid;
@@ -463,6 +464,13 @@ private slots:
         QTest::newRow("YAML, but no calibration in it")
             << "scene.yaml" << QByteArray("name: chair\nsize: [1, 2]\n") << "" << none
             << QStringList{"scene.yaml", "no 'M1' matrix (3x3) and not a BoofCV or ROS calibration"};
+        // OpenCV's YAML parser never returns on this one: refused before it reads it.
+        QTest::newRow("a list at the top, then a word at column 0")
+            << "list.yaml" << QByteArray("# a list\n    - 0.17\nt$  - 0.99\n  - 0.003\n") << "" << none
+            << QStringList{"list.yaml", "is a list at its top level, not a map of calibration fields"};
+        QTest::newRow("a list after a document start")
+            << "list2.yaml" << QByteArray("%YAML:1.0\n---\n- 1\n- 2\n") << "" << none
+            << QStringList{"list2.yaml", "is a list at its top level"};
         QTest::newRow("not YAML at all") << "garbage.yml" << QByteArray("{{{ ::: [") << "" << none
                                          << QStringList{"garbage.yml", "cannot be parsed"};
         QTest::newRow("binary data (a JPEG header)")
@@ -515,6 +523,103 @@ private slots:
             << QStringList{"stereo.yaml", "'right.pinhole.fx' is missing or not a number"};
         QTest::newRow("folder without a calibration") << "empty-folder/" << none << "" << none
                                                       << QStringList{"empty-folder", "folder holds no"};
+
+        // Whole numbers are range-checked before anything is computed from them. FileStorage wraps
+        // numbers beyond 32 bits round (4294967936 would read as 640), so those are found in the text.
+        const QByteArray openCv = kYamlHeader + "image_width: 640\nimage_height: 480\n" + kIntrinsics + kExtrinsics;
+        QTest::newRow("OpenCV image_width beyond 32 bits, line 3")
+            << "calibration.yml" << QByteArray(openCv).replace("image_width: 640", "image_width: 4294967936") << ""
+            << none << QStringList{"calibration.yml", "line 3: 4294967936 is too large for a whole number"};
+        QTest::newRow("OpenCV image_width beyond any camera")
+            << "calibration.yml" << QByteArray(openCv).replace("image_width: 640", "image_width: 100000") << ""
+            << none << QStringList{"calibration.yml", "'image_width' is 100000, not within 0..65535"};
+        QTest::newRow("OpenCV matrix rows beyond any matrix")
+            << "calibration.yml" << QByteArray(openCv).replace("M1: !!opencv-matrix\n   rows: 3\n   cols: 3",
+                                                               "M1: !!opencv-matrix\n   rows: 100000\n   cols: 100000")
+            << "" << none << QStringList{"calibration.yml", "'M1.rows' is 100000, not within 0..65535"};
+        QTest::newRow("ROS image_height negative beyond 32 bits")
+            << "left.yaml" << QByteArray(ros("left")).replace("image_height: 480", "image_height: -4294966816")
+            << "right.yaml" << ros("right") << QStringList{"left.yaml", "line 2: -4294966816 is too large"};
+        QTest::newRow("ROS camera_matrix rows beyond any matrix")
+            << "left.yaml" << QByteArray(ros("left")).replace("camera_matrix:\n  rows: 3", "camera_matrix:\n  rows: 70000")
+            << "right.yaml" << ros("right") << QStringList{"left.yaml", "'camera_matrix.rows' is 70000, not within 0..65535"};
+        QTest::newRow("BoofCV width beyond 32 bits")
+            << "stereo.yaml" << QByteArray(boof).replace("    width: 640\n", "    width: 4294967936\n") << "" << none
+            << QStringList{"stereo.yaml", "line 8: 4294967936 is too large for a whole number"};
+        QTest::newRow("BoofCV height beyond any camera")
+            << "stereo.yaml" << QByteArray(boof).replace("    height: 480\n", "    height: 1000000\n") << "" << none
+            << QStringList{"stereo.yaml", "'left.pinhole.height' is 1000000, not within 1..65535"};
+    }
+
+    // A file cut anywhere, or bytes that are no calibration, give a message naming the file (or,
+    // cut where nothing that is read is lost, the same calibration), never a throw or a crash.
+    void truncatedAndGarbage_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("name"); // a second file beside it, or empty
+        QTest::addColumn<QByteArray>("nameContent");
+        const auto ros = [](const char *name, double tx) {
+            return rosCamera(name, {640, 480}, Eigen::Matrix3d{{500, 0, 320}, {0, 500, 240}, {0, 0, 1}},
+                             Eigen::VectorXd::Zero(5), Eigen::Matrix3d::Identity(),
+                             Eigen::Matrix<double, 3, 4>{{500, 0, 320, tx}, {0, 500, 240, 0}, {0, 0, 1, 0}});
+        };
+        QFile sample(kBumblebeeSample);
+        QVERIFY(sample.open(QIODevice::ReadOnly));
+        QTest::newRow("BoofCV stereo.yaml") << "stereo.yaml" << sample.readAll() << "" << QByteArray();
+        QTest::newRow("OpenCV calibration.yml")
+            << "calibration.yml" << kYamlHeader + "image_width: 640\nimage_height: 480\n" + kIntrinsics + kExtrinsics
+            << "" << QByteArray();
+        QTest::newRow("ROS left.yaml") << "left.yaml" << ros("left", 0.0) << "right.yaml" << ros("right", -60.0);
+        QFile triclops(kTriclops);
+        if (triclops.open(QIODevice::ReadOnly))
+            QTest::newRow("Triclops camera.cal") << "camera.cal" << triclops.readAll() << "" << QByteArray();
+    }
+
+    void truncatedAndGarbage()
+    {
+        QFETCH(QString, file);
+        QFETCH(QByteArray, content);
+        QFETCH(QString, name);
+        QFETCH(QByteArray, nameContent);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString path = dir.filePath(file);
+        if (!name.isEmpty())
+            QVERIFY(writeFile(dir.filePath(name), nameContent));
+        QVERIFY(writeFile(path, content));
+        const auto whole = readCalibration(path.toStdString());
+        QVERIFY2(whole, why(whole));
+
+        // "" when fine, else what is wrong. A cut file that still reads must read as the whole one.
+        const auto check = [&](const QByteArray &bytes, bool cut) -> QString {
+            if (!writeFile(path, bytes))
+                return QStringLiteral("cannot write");
+            const auto c = readCalibration(path.toStdString());
+            if (!c) {
+                const QString message = QString::fromStdString(c.error());
+                return message.startsWith(dir.path()) ? QString() : QStringLiteral("does not name the file: ") + message;
+            }
+            const double difference = std::max({maxDifference(c->K1, whole->K1), maxDifference(c->K2, whole->K2),
+                                                maxDifference(c->D1, whole->D1), maxDifference(c->D2, whole->D2),
+                                                maxDifference(c->R, whole->R), maxDifference(c->T, whole->T)});
+            if (cut && (!(c->imageSize == whole->imageSize) || difference > 0.0))
+                return QStringLiteral("read as another calibration (values differ by %1)").arg(difference);
+            return {};
+        };
+        // Every cut through the first lines, then every 7th byte.
+        for (qsizetype cut = 0; cut < content.size(); cut += cut < 200 ? 1 : 7) {
+            const QString problem = check(content.left(cut), true);
+            QVERIFY2(problem.isEmpty(), qPrintable(QStringLiteral("cut at byte %1: %2").arg(cut).arg(problem)));
+        }
+        cv::RNG rng(7);
+        for (int round = 0; round < 50; ++round) {
+            QByteArray garbage = content.left(rng.uniform(1, int(content.size())));
+            for (int i = 0; i < 8; ++i) // a few bytes overwritten at random
+                garbage[rng.uniform(0, int(garbage.size()))] = static_cast<char>(rng.uniform(0, 256));
+            const QString problem = check(garbage, false);
+            QVERIFY2(problem.isEmpty(), qPrintable(QStringLiteral("garbage round %1: %2").arg(round).arg(problem)));
+        }
     }
 
     void errors()

@@ -592,6 +592,32 @@ private slots:
         QTest::newRow("a warp cut short")
             << replaced(t, "  0.939337 0.930838 0.925963 \n", "\n")
             << QStringLiteral("warp 0 has 78 coefficients, NumberCoefs says 9x9");
+        // Whole numbers are range-checked where they are read: 0..2147483647 once overflowed into a
+        // search range of 16 disparities.
+        QTest::newRow("a disparity range to the largest int, line 18")
+            << replaced(t, "Disparity 0 64", "Disparity 0 2147483647")
+            << QStringLiteral(":18: Disparity: 2147483647 is out of range (0 to 65535)");
+        QTest::newRow("a disparity beyond 64 bits, line 18")
+            << replaced(t, "Disparity 0 64", "Disparity 0 99999999999999999999")
+            << QStringLiteral(":18: Disparity: \"99999999999999999999\" is not a whole number");
+        QTest::newRow("a disparity as wide as the processing resolution")
+            << replaced(t, "Disparity 0 64", "Disparity 0 320")
+            << QStringLiteral("Disparity 0 320 reaches past the 320 columns of Resolution (largest allowed 319)");
+        QTest::newRow("a negative processing width, line 10")
+            << replaced(t, "Resolution 240 320", "Resolution 240 -320")
+            << QStringLiteral(":10: Resolution: -320 is out of range (1 to 65535)");
+        QTest::newRow("a sensor wider than any, line 6")
+            << replaced(t, "SensorResolution 1024 768", "SensorResolution 4294967296 768")
+            << QStringLiteral(":6: SensorResolution: 4294967296 is out of range (1 to 65535)");
+        QTest::newRow("a mask wider than the image")
+            << replaced(t, "StereoMaskSize 11", "StereoMaskSize 2000")
+            << QStringLiteral("StereoMaskSize 2000 and EdgeMaskSize 7 must fit in the 320 columns");
+        QTest::newRow("a negative knot count, line 63")
+            << replaced(t, "  NumberKnots 13\n", "  NumberKnots -1\n")
+            << QStringLiteral(":63: NumberKnots: -1 is out of range (1 to 1028)");
+        QTest::newRow("a coefficient count beyond any warp, line 66")
+            << replaced(t, "  NumberCoefs 9 9\n", "  NumberCoefs 9 2147483647\n")
+            << QStringLiteral(":66: NumberCoefs: 2147483647 is out of range (1 to 1024)");
         QTest::newRow("a camera never ended")
             << replaced(t, "EndCamera\n\nBeginCamera\n  Id 2", "\nBeginCamera\n  Id 2")
             << QStringLiteral("BeginCamera");

@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -118,6 +119,49 @@ private slots:
             << "field 'name': is not a string";
         QTest::newRow("block too small for bm") << profileWith({{"matcher", "bm"}, {"block-size", 3}})
                                                 << "--block-size: 3 is too small for block matching";
+        // A number for a choice is range-checked before it is made a whole number.
+        QTest::newRow("a downscale beyond any whole number")
+            << profileWith({{"downscale", 1e300}}) << "field 'downscale': 1e\\+300 is not one of 1, 2 or 4";
+        QTest::newRow("a number of disparities beyond an int")
+            << profileWith({{"num-disparities", 4294967296.0}})
+            << "field 'num-disparities': 4294967296 is out of range; allowed: a whole number from 16 to 1024";
+    }
+
+    // A profile cut anywhere, or with bytes overwritten, is refused naming the file (or, cut after
+    // its closing brace, read as the whole one); it never throws.
+    void truncatedAndGarbage()
+    {
+        Settings saved;
+        saved.decision.threshold = 77.0;
+        saved.matcher.range.numDisparities = 128;
+        QTemporaryDir dir;
+        const QString path = dir.filePath("field.json");
+        QVERIFY(saveProfile(path, saved, QStringLiteral("field")));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray whole = file.readAll();
+        file.close();
+        const QByteArray end = whole.left(whole.lastIndexOf('}') + 1);
+        for (qsizetype cut = 0; cut < whole.size(); ++cut) {
+            writeFile(path, whole.left(cut));
+            const auto s = loadProfile(path, Settings{});
+            if (cut >= end.size()) {
+                QVERIFY2(s && s->decision.threshold == 77.0 && s->matcher.range.numDisparities == 128,
+                         qPrintable(QStringLiteral("cut at %1").arg(cut)));
+                continue;
+            }
+            QVERIFY2(!s, qPrintable(QStringLiteral("cut at %1 was read").arg(cut)));
+            QVERIFY2(QString::fromStdString(s.error()).startsWith(path + ": "), s.error().c_str());
+        }
+        QRandomGenerator rng(3);
+        for (int round = 0; round < 200; ++round) {
+            QByteArray garbage = whole;
+            for (int i = 0; i < 4; ++i)
+                garbage[rng.bounded(garbage.size())] = static_cast<char>(rng.bounded(256));
+            writeFile(path, garbage);
+            const auto s = loadProfile(path, Settings{});
+            QVERIFY2(s || QString::fromStdString(s.error()).startsWith(path + ": "), s ? "" : s.error().c_str());
+        }
     }
 
     void badFiles()

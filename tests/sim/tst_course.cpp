@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
+#include <QRandomGenerator>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -278,6 +279,33 @@ private slots:
         QVERIFY(!course);
         QCOMPARE(QString::fromStdString(course.error()),
                  QStringLiteral("courses/x.json: not JSON: %1 at offset %2").arg(error.errorString()).arg(error.offset));
+    }
+
+    // Every bundled course cut anywhere before its closing brace, or with bytes overwritten, is
+    // refused naming the file; nothing throws and nothing falls back to a default.
+    void truncatedAndGarbage()
+    {
+        for (const char *name : {"corridor", "dead-end", "garden", "pillar", "pitched", "room"}) {
+            QFile file(QStringLiteral(STEREOAVOID_TEST_DATA "/../courses/%1.json").arg(QLatin1String(name)));
+            QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(file.fileName()));
+            const QByteArray whole = file.readAll();
+            const std::string source = std::string("courses/") + name + ".json";
+            QVERIFY(parseCourse(whole, source));
+            const qsizetype end = whole.lastIndexOf('}');
+            for (qsizetype cut = 0; cut <= end; ++cut) {
+                const auto course = parseCourse(whole.left(cut), source);
+                QVERIFY2(!course, qPrintable(QStringLiteral("%1 cut at %2 was read").arg(name).arg(cut)));
+                QVERIFY2(course.error().starts_with(source + ": "), course.error().c_str());
+            }
+            QRandomGenerator rng(5);
+            for (int round = 0; round < 100; ++round) {
+                QByteArray garbage = whole;
+                for (int i = 0; i < 4; ++i)
+                    garbage[rng.bounded(garbage.size())] = static_cast<char>(rng.bounded(256));
+                const auto course = parseCourse(garbage, source);
+                QVERIFY2(course || course.error().starts_with(source + ": "), course ? "" : course.error().c_str());
+            }
+        }
     }
 
     void notAnObject()

@@ -1,5 +1,7 @@
 #include "core/calibration/triclops/TriclopsFile.h"
 
+#include "core/base/SizeText.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -15,6 +17,14 @@ namespace stereoavoid {
 namespace {
 
 using Tokens = std::vector<std::string>;
+
+// Fields only stored (never computed with) take any int; sizes, disparities and masks are bounded
+// by kLargestImageSide.
+constexpr int kIntMin = std::numeric_limits<int>::min();
+constexpr int kIntMax = std::numeric_limits<int>::max();
+// Point Grey's warps have 8 or 9 coefficients an axis (and 4 more knots); too few for a cubic
+// B-spline is left to checkTriclopsWarp, which names the warp.
+constexpr int kMostCoefficients = 1024;
 
 Tokens split(const std::string &line)
 {
@@ -82,7 +92,11 @@ private:
         return out;
     }
 
-    std::expected<std::vector<int>, std::string> integers(const Tokens &t, int count) const
+    // Exactly `count` whole numbers, each in [low, high], so that nothing computed from them
+    // overflows.
+    std::expected<std::vector<int>, std::string> integers(const Tokens &t, int count,
+                                                          int low = std::numeric_limits<int>::min(),
+                                                          int high = std::numeric_limits<int>::max()) const
     {
         const std::size_t given = t.size() - 1;
         if (given != static_cast<std::size_t>(count))
@@ -91,8 +105,11 @@ private:
         std::vector<int> out;
         for (std::size_t i = 1; i < t.size(); ++i) {
             long long v = 0;
-            if (!parseInteger(t[i], v) || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+            if (!parseInteger(t[i], v))
                 return failHere(t[0] + ": \"" + t[i] + "\" is not a whole number");
+            if (v < low || v > high)
+                return failHere(t[0] + ": " + t[i] + " is out of range (" + std::to_string(low) + " to "
+                                + std::to_string(high) + ")");
             out.push_back(static_cast<int>(v));
         }
         return out;
@@ -121,8 +138,9 @@ private:
 std::expected<void, std::string> Parser::topLevel(const Tokens &t, TriclopsCalibration &c)
 {
     const std::string &key = t[0];
-    const auto setInts = [&](int count, const std::function<void(const std::vector<int> &)> &set) -> std::expected<void, std::string> {
-        auto v = integers(t, count);
+    const auto setInts = [&](int count, int low, int high,
+                             const std::function<void(const std::vector<int> &)> &set) -> std::expected<void, std::string> {
+        auto v = integers(t, count, low, high);
         if (!v)
             return std::unexpected(v.error());
         set(*v);
@@ -150,7 +168,7 @@ std::expected<void, std::string> Parser::topLevel(const Tokens &t, TriclopsCalib
         v.erase(std::remove(v.begin(), v.end(), '"'), v.end());
         c.version = v;
     } else if (key == "BuildNumber") {
-        done = setInts(1, [&](const auto &v) { c.buildNumber = v[0]; });
+        done = setInts(1, kIntMin, kIntMax, [&](const auto &v) { c.buildNumber = v[0]; });
     } else if (key == "Product") {
         c.product = joined(t, 1);
     } else if (key == "SerialNumber") {
@@ -163,18 +181,19 @@ std::expected<void, std::string> Parser::topLevel(const Tokens &t, TriclopsCalib
     } else if (key == "Date") {
         c.date = joined(t, 1);
     } else if (key == "SensorResolution") {
-        done = setInts(2, [&](const auto &v) { c.sensorResolution = {v[0], v[1]}; }); // columns rows
+        done = setInts(2, 1, kLargestImageSide, [&](const auto &v) { c.sensorResolution = {v[0], v[1]}; }); // columns rows
     } else if (key == "Resolution") {
-        done = setInts(2, [&](const auto &v) { s.resolution = {v[1], v[0]}; }); // rows columns
+        done = setInts(2, 1, kLargestImageSide, [&](const auto &v) { s.resolution = {v[1], v[0]}; }); // rows columns
     } else if (key == "Disparity") {
-        done = setInts(2, [&](const auto &v) {
+        // Below the processing width too: checked once Resolution is known.
+        done = setInts(2, 0, kLargestImageSide, [&](const auto &v) {
             s.minDisparity = v[0];
             s.maxDisparity = v[1];
         });
     } else if (key == "StereoMaskSize") {
-        done = setInts(1, [&](const auto &v) { s.stereoMaskSize = v[0]; });
+        done = setInts(1, 1, kLargestImageSide, [&](const auto &v) { s.stereoMaskSize = v[0]; });
     } else if (key == "EdgeMaskSize") {
-        done = setInts(1, [&](const auto &v) { s.edgeMaskSize = v[0]; });
+        done = setInts(1, 0, kLargestImageSide, [&](const auto &v) { s.edgeMaskSize = v[0]; });
     } else if (key == "EdgeCorrelation") {
         done = setFlag(s.edgeCorrelation);
     } else if (key == "LowPass") {
@@ -190,21 +209,21 @@ std::expected<void, std::string> Parser::topLevel(const Tokens &t, TriclopsCalib
     } else if (key == "TextureValidationThreshold") {
         done = setNumbers(1, [&](const auto &v) { s.textureThreshold = v[0]; });
     } else if (key == "TextureValidationMapping") {
-        done = setInts(1, [&](const auto &v) { s.textureMapping = v[0]; });
+        done = setInts(1, kIntMin, kIntMax, [&](const auto &v) { s.textureMapping = v[0]; });
     } else if (key == "UniqueValidation") {
         done = setFlag(s.uniqueValidation);
     } else if (key == "UniqueValidationThreshold") {
         done = setNumbers(1, [&](const auto &v) { s.uniqueThreshold = v[0]; });
     } else if (key == "UniqueValidationMapping") {
-        done = setInts(1, [&](const auto &v) { s.uniqueMapping = v[0]; });
+        done = setInts(1, kIntMin, kIntMax, [&](const auto &v) { s.uniqueMapping = v[0]; });
     } else if (key == "SurfaceValidation") {
         done = setFlag(s.surfaceValidation);
     } else if (key == "SurfaceValidationMapping") {
-        done = setInts(1, [&](const auto &v) { s.surfaceMapping = v[0]; });
+        done = setInts(1, kIntMin, kIntMax, [&](const auto &v) { s.surfaceMapping = v[0]; });
     } else if (key == "SurfaceValidationDifference") {
         done = setNumbers(1, [&](const auto &v) { s.surfaceDifference = v[0]; });
     } else if (key == "SurfaceValidationSize") {
-        done = setInts(1, [&](const auto &v) { s.surfaceSize = v[0]; });
+        done = setInts(1, kIntMin, kIntMax, [&](const auto &v) { s.surfaceSize = v[0]; });
     } else if (key == "CameraConfiguration") {
         c.cameraConfiguration = joined(t, 1);
     } else if (key == "FocalLength") {
@@ -265,7 +284,7 @@ std::expected<void, std::string> Parser::warpLine(const Tokens &t, TriclopsWarp 
             return std::unexpected(v.error());
         warp.id = (*v)[0];
     } else if (key == "NumberKnots") {
-        auto v = integers(t, 1);
+        auto v = integers(t, 1, 1, 4 + kMostCoefficients);
         if (!v)
             return std::unexpected(v.error());
         m_knots = (*v)[0];
@@ -275,7 +294,7 @@ std::expected<void, std::string> Parser::warpLine(const Tokens &t, TriclopsWarp 
             return std::unexpected(v.error());
         (key == "KnotsX" ? warp.knotsX : warp.knotsY) = *v;
     } else if (key == "NumberCoefs") {
-        auto v = integers(t, 2);
+        auto v = integers(t, 2, 1, kMostCoefficients);
         if (!v)
             return std::unexpected(v.error());
         warp.coefficientsX = (*v)[0];
@@ -421,8 +440,18 @@ std::expected<TriclopsCalibration, std::string> Parser::parse()
     if (c.stereo.maxDisparity < c.stereo.minDisparity || c.stereo.minDisparity < 0)
         return std::unexpected(m_name + ": Disparity " + std::to_string(c.stereo.minDisparity) + " "
                                + std::to_string(c.stereo.maxDisparity) + " is not a range");
+    // A disparity of the image's width or more matches nothing.
+    const int columns = c.stereo.resolution.width;
+    if (c.stereo.maxDisparity >= columns)
+        return std::unexpected(m_name + ": Disparity " + std::to_string(c.stereo.minDisparity) + " "
+                               + std::to_string(c.stereo.maxDisparity) + " reaches past the " + std::to_string(columns)
+                               + " columns of Resolution (largest allowed " + std::to_string(columns - 1) + ")");
     if (c.stereo.stereoMaskSize <= 0)
         return std::unexpected(m_name + ": StereoMaskSize must be positive");
+    if (c.stereo.stereoMaskSize > columns || c.stereo.edgeMaskSize > columns)
+        return std::unexpected(m_name + ": StereoMaskSize " + std::to_string(c.stereo.stereoMaskSize)
+                               + " and EdgeMaskSize " + std::to_string(c.stereo.edgeMaskSize)
+                               + " must fit in the " + std::to_string(columns) + " columns of Resolution");
     return c;
 }
 
