@@ -7,5 +7,6 @@ stereoavoid_add_test(tst_dc1394cameralist SOURCES tst_dc1394cameralist.cpp FakeD
     LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_filesources SOURCES tst_filesources.cpp LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_sessionrecorder SOURCES tst_sessionrecorder.cpp LIBRARIES StereoAvoid::Capture)
+stereoavoid_add_test(tst_replaysource SOURCES tst_replaysource.cpp LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_cameracontrols SOURCES tst_cameracontrols.cpp LIBRARIES StereoAvoid::Capture)
 stereoavoid_add_test(tst_newestframereader SOURCES tst_newestframereader.cpp LIBRARIES StereoAvoid::Capture)
