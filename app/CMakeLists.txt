@@ -16,6 +16,7 @@ target_link_libraries(stereoavoid_app
 # The parts of the program that open windows.
 add_library(stereoavoid_app_gui STATIC
     GuiStart.h GuiStart.cpp
+    WindowRun.h WindowRun.cpp
     ScreenshotRun.h ScreenshotRun.cpp
 )
 target_link_libraries(stereoavoid_app_gui

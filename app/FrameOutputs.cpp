@@ -31,6 +31,16 @@ std::expected<FrameOutputs, std::string> FrameOutputs::open(const RunOptions &op
     outputs.m_sequence = sequence;
     outputs.m_saveDisparity = options.saveDisparity;
     outputs.m_saveRectifiedDir = options.saveRectifiedDir;
+    // Found before the first frame, in every mode: a window would otherwise be open by then.
+    if (!options.saveDisparity.isEmpty()) {
+        const QFileInfo folder(QFileInfo(options.saveDisparity).absolutePath());
+        if (!folder.isDir())
+            return std::unexpected(options.saveDisparity.toStdString() + ": cannot be written (there is no folder "
+                                   + folder.filePath().toStdString() + ")");
+        if (!folder.isWritable())
+            return std::unexpected(options.saveDisparity.toStdString() + ": cannot be written (the folder "
+                                   + folder.filePath().toStdString() + " is not writable)");
+    }
     if (!options.saveRectifiedDir.isEmpty() && !QDir().mkpath(options.saveRectifiedDir))
         return std::unexpected(options.saveRectifiedDir.toStdString() + ": cannot create the folder");
     // A sweep names its own files after --report.

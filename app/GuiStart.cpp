@@ -1,6 +1,7 @@
 #include "app/GuiStart.h"
 
 #include "app/FrameOutputs.h"
+#include "core/calibration/CalibrationReader.h"
 #include "core/capture/SourceFactory.h"
 #include "core/pipeline/FrameSources.h"
 #include "core/pipeline/Pipeline.h"
@@ -11,6 +12,7 @@
 #include "ui/MainWindow.h"
 #include "ui/SourcePanel.h"
 #include "ui/TeleopPanel.h"
+#include "core/teleop/SuggestionLink.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -58,13 +60,51 @@ StartingSettings startingSettings(const RunOptions &options, const QString &last
     return {settings, {}};
 }
 
-std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                              bool everyFrame)
+bool namesACamera(const RunOptions &options)
+{
+    const QString spec = options.hasPair() ? QString() : options.sourceSpec.value_or(QStringLiteral("sample"));
+    return spec.startsWith(QLatin1String("dc1394")) || spec.startsWith(QLatin1String("v4l2:"));
+}
+
+namespace {
+
+StartFailure failure(int exitCode, const std::string &message) { return StartFailure{exitCode, message}; }
+
+std::expected<void, StartFailure> startOutputs(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                               std::function<void(const QString &)> writeFailed)
+{
+    auto opened = FrameOutputs::open(options, options.frames != 1 && !options.hasPair());
+    if (!opened)
+        return std::unexpected(failure(ExitBadInput, opened.error()));
+    if (opened->isEmpty())
+        return {};
+    auto outputs = std::make_shared<FrameOutputs>(std::move(*opened));
+    QObject::connect(&pipeline, &Pipeline::resultReady, &window,
+                     [outputs, writeFailed = std::move(writeFailed)](const PipelineResult &result) mutable {
+                         if (result.decisionOnly || !outputs)
+                             return;
+                         if (auto written = outputs->write(result.frame); !written) {
+                             outputs.reset(); // one message, not one per frame
+                             writeFailed(QString::fromStdString(written.error()));
+                         }
+                     });
+    return {};
+}
+
+} // namespace
+
+std::expected<void, StartFailure> startFromCommandLine(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                                       bool everyFrame, std::function<void(const QString &)> writeFailed)
 {
     if (auto checked = checkForWindow(options); !checked)
         return checked;
-    if (options.calibrationFile && !window.loadCalibration(*options.calibrationFile))
-        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString(), true});
+    // Read first, so that the source's own calibration is not used instead, but said after the
+    // source's problems, as headless says them.
+    std::optional<std::expected<StereoCalibration, std::string>> given;
+    if (options.calibrationFile) {
+        given = readCalibration(options.calibrationFile->toStdString());
+        window.setChosenCalibration(*given ? std::optional(**given) : std::nullopt, *options.calibrationFile);
+    }
 
     SourceChoice choice;
     choice.loop = options.loop;
@@ -80,67 +120,59 @@ std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipe
     }
     // Files can wait for the processing, so that a report or saved maps hold every frame; a
     // camera cannot, and its newest frame always wins.
-    const bool live = choice.spec.startsWith(QLatin1String("dc1394")) || choice.spec.startsWith(QLatin1String("v4l2:"));
     const bool everyFrameWritten = !options.reportFile.isEmpty() || !options.saveDisparity.isEmpty()
         || !options.saveRectifiedDir.isEmpty();
-    if (everyFrame || (everyFrameWritten && !live))
+    if (everyFrame || (everyFrameWritten && !namesACamera(options)))
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);
     pipeline.setFrameLimit(options.frames);
-    const bool record = !options.recordDir.isEmpty();
-    if (record)
-        pipeline.pause(); // so that the recording holds the first frame
+    // No frame is taken until everything is in place: the recording and the outputs hold the first.
+    pipeline.pause();
     if (!window.openSource(choice)) {
-        pipeline.resume();
-        return std::unexpected(StartFailure{ExitBadInput, window.sourcePanel()->lastMessage().toStdString(), true});
+        const SourceError &why = window.lastOpenFailure();
+        return std::unexpected(failure(why.kind == SourceError::Kind::BadSpec ? ExitBadUsage : ExitBadInput, why.message));
     }
-    if (record) {
-        auto started = pipeline.startRecording(options.recordDir);
-        pipeline.resume();
-        if (!started)
-            return std::unexpected(StartFailure{ExitBadInput, started.error()});
+    if (given && !*given)
+        return std::unexpected(failure(ExitBadInput, given->error()));
+
+    Settings settings = window.settings();
+    if (options.thresholdMetres) {
+        if (!window.calibration())
+            return std::unexpected(failure(ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"));
+        settings.decision.threshold = disparityAtDownscale(*window.calibration(), *options.thresholdMetres, settings.downscale);
+    }
+    if (auto ground = checkGround(settings, window.calibration().has_value(), window.sourceMount()); !ground)
+        return std::unexpected(failure(ExitBadUsage, ground.error()));
+    if (auto applied = pipeline.setSettings(settings); !applied)
+        return std::unexpected(failure(ExitBadUsage, applied.error()));
+    window.applySettings(settings);
+
+    if (!options.recordDir.isEmpty()) {
+        if (auto started = pipeline.startRecording(options.recordDir); !started)
+            return std::unexpected(failure(ExitBadInput, started.error()));
         window.sourcePanel()->setRecording(true);
         window.sourcePanel()->setMessage(QStringLiteral("recording into %1").arg(options.recordDir), false);
     }
+    if (auto outputs = startOutputs(window, pipeline, options, std::move(writeFailed)); !outputs)
+        return outputs;
 
     // Given on the command line, the hold and the watchdog replace the ones the window remembers;
     // the stream starts only when asked for.
     window.teleopPanel()->setOptions(options.teleop(window.suggestionLink().options()));
     if (!options.udpTarget.isEmpty() && !window.teleopPanel()->startStreaming(options.udpTarget))
-        return std::unexpected(StartFailure{ExitBadUsage, "--udp: " + window.teleopPanel()->lastError().toStdString()});
-
-    if (auto ground = checkGround(window.settings(), window.calibration().has_value(), window.sourceMount()); !ground)
-        return std::unexpected(StartFailure{ExitBadUsage, ground.error()});
-    if (options.thresholdMetres) {
-        if (!window.calibration())
-            return std::unexpected(StartFailure{ExitBadUsage, "--threshold in metres needs a calibration (--calibration) to become pixels"});
-        Settings s = window.settings();
-        s.decision.threshold = disparityAtDownscale(*window.calibration(), *options.thresholdMetres, s.downscale);
-        if (auto reachable = checkReachable(s, 0); !reachable)
-            return std::unexpected(StartFailure{ExitBadUsage, reachable.error()});
-        window.applySettings(s);
-    }
+        return std::unexpected(failure(ExitBadUsage, "--udp: " + window.teleopPanel()->lastError().toStdString()));
+    pipeline.resume();
     return {};
 }
 
-std::expected<void, StartFailure> startOutputs(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                               std::function<void(const QString &)> writeFailed)
+void sayStreamMessages(SuggestionLink &link, QTextStream &err)
 {
-    auto opened = FrameOutputs::open(options, options.frames != 1 && !options.hasPair());
-    if (!opened)
-        return std::unexpected(StartFailure{ExitBadInput, opened.error()});
-    if (opened->isEmpty())
-        return {};
-    auto outputs = std::make_shared<FrameOutputs>(std::move(*opened));
-    QObject::connect(&pipeline, &Pipeline::resultReady, &window,
-                     [outputs, writeFailed = std::move(writeFailed)](const PipelineResult &result) mutable {
-                         if (result.decisionOnly || !outputs)
-                             return;
-                         if (auto written = outputs->write(result.frame); !written) {
-                             outputs.reset(); // one message, not one per frame
-                             writeFailed(QString::fromStdString(written.error()));
-                         }
-                     });
-    return {};
+    // Said only to a robot that listens, as headless says it.
+    QObject::connect(&link, &SuggestionLink::watchdogFired, &link, [&err, &link](const QString &why) {
+        if (link.isStreaming())
+            err << "stereo-avoid: stop: " << why << Qt::endl;
+    });
+    QObject::connect(&link, &SuggestionLink::streamError, &link,
+                     [&err](const QString &message) { err << "stereo-avoid: --udp: " << message << Qt::endl; });
 }
 
 } // namespace stereoavoid

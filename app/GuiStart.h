@@ -4,6 +4,7 @@
 #include "app/ExitCode.h"
 
 #include <QString>
+#include <QTextStream>
 
 #include <expected>
 #include <functional>
@@ -13,13 +14,13 @@ namespace stereoavoid {
 
 class MainWindow;
 class Pipeline;
+class SuggestionLink;
 
 // Why what the command line names could not be started: the exit code of its kind (bad usage or
-// bad input) and the message.
+// bad input) and the message, both as a headless run gives them.
 struct StartFailure {
     int exitCode = ExitBadInput;
     std::string message;
-    bool sourceUnavailable = false; // no camera, a missing file: the window can offer another source
 };
 
 // What the command line gets wrong for a window, found before one opens (exit 2 in every mode):
@@ -35,16 +36,20 @@ struct StartingSettings {
 };
 StartingSettings startingSettings(const RunOptions &options, const QString &lastRunJson);
 
-// Opens what the command line names (a pair, --source, or the sample) in the window, with the
-// command line's calibration, T in metres, swap, frame limit, hold and watchdog, and --record
-// from the first frame. `everyFrame`: an offline run that must see every frame of a file source.
-std::expected<void, StartFailure> startSource(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                              bool everyFrame);
+// Whether the command line's source is a camera, whose frames cannot wait and whose errors
+// (a stall, a reconnection) do not end a run.
+bool namesACamera(const RunOptions &options);
 
-// The command line's per-frame outputs in the window: --report, --save-disparity and
-// --save-rectified for every fresh result. A file that cannot be opened is bad input; one that
-// cannot be written later goes to `writeFailed` and the outputs stop.
-std::expected<void, StartFailure> startOutputs(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
-                                               std::function<void(const QString &)> writeFailed);
+// Starts in the window what the command line names, with the checks of a headless run in its
+// order and with its messages and exit codes: the source (a pair, --source, or the sample),
+// its calibration or --calibration, T in metres, the ground, --record from the first frame,
+// the per-frame outputs (--report, --save-disparity, --save-rectified), the hold, the watchdog
+// and --udp. `everyFrame`: an offline run that must see every frame of a file source. An output
+// that cannot be written later goes to `writeFailed`, once, and the outputs stop.
+std::expected<void, StartFailure> startFromCommandLine(MainWindow &window, Pipeline &pipeline, const RunOptions &options,
+                                                       bool everyFrame, std::function<void(const QString &)> writeFailed);
+
+// What a headless run says on stderr about its suggestion stream, said the same way.
+void sayStreamMessages(SuggestionLink &link, QTextStream &err);
 
 } // namespace stereoavoid

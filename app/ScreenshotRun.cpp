@@ -39,24 +39,21 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
     window.setRenderEveryResult(true);
     window.resize(1280, 800); // the same picture whatever the last session's window was
 
-    auto started = startSource(window, pipeline, options, /*everyFrame*/ true);
-    if (!started) {
-        err << "stereo-avoid: " << QString::fromStdString(started.error().message) << Qt::endl;
-        return started.error().exitCode;
-    }
     int exitCode = ExitDone;
     const auto finish = [&](int code) {
         exitCode = code;
         pipeline.stop();
         QCoreApplication::exit(code);
     };
+    const auto say = [&err](const QString &message) { err << "stereo-avoid: " << message << Qt::endl; };
+    // As headless: an output that cannot be written ends the run.
     const auto writeFailed = [&](const QString &message) {
-        err << "stereo-avoid: " << message << Qt::endl;
+        say(message);
         finish(ExitBadInput);
     };
-    if (auto outputs = startOutputs(window, pipeline, options, writeFailed); !outputs) {
-        err << "stereo-avoid: " << QString::fromStdString(outputs.error().message) << Qt::endl;
-        return outputs.error().exitCode;
+    if (auto started = startFromCommandLine(window, pipeline, options, /*everyFrame*/ true, writeFailed); !started) {
+        say(QString::fromStdString(started.error().message));
+        return started.error().exitCode;
     }
     window.show();
 
@@ -77,11 +74,23 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         if (options.frames >= 0 && ++saved >= options.frames)
             finish(ExitDone);
     });
+    // As headless: over files an error ends the run once every frame before it has its picture;
+    // a camera's is said and the run goes on.
+    const bool live = namesACamera(options);
     QObject::connect(&pipeline, &Pipeline::errorOccurred, &window, [&](const QString &message) {
-        err << "stereo-avoid: " << message << Qt::endl;
-        finish(ExitBadInput);
+        if (live && pipeline.isRunning())
+            say(message);
     });
-    SourceEndWatch sourceEnd(pipeline, [&] { finish(ExitDone); });
+    QObject::connect(&pipeline, &Pipeline::recordingStopped, &window, say);
+    sayStreamMessages(window.suggestionLink(), err);
+    SourceEndWatch sourceEnd(
+        pipeline,
+        [&](const std::optional<QString> &failure) {
+            if (failure)
+                say(*failure);
+            finish(failure ? ExitBadInput : ExitDone);
+        },
+        /*errorsEndTheRun*/ !live);
     QCoreApplication::exec();
     pipeline.stop();
     return exitCode;

@@ -4,11 +4,10 @@
 #include "app/GuiStart.h"
 #include "app/HeadlessRun.h"
 #include "app/ScreenshotRun.h"
+#include "app/WindowRun.h"
 #include "core/base/Version.h"
 #include "core/capture/CameraList.h"
-#include "core/pipeline/Pipeline.h"
 #include "ui/CourseView.h"
-#include "ui/MainWindow.h"
 #include "ui/SweepPlot.h"
 #include "ui/UiSettings.h"
 
@@ -16,11 +15,9 @@
 #include <QCoreApplication>
 #include <QGuiApplication>
 #include <QSettings>
-#include <QStatusBar>
 #include <QLoggingCategory>
 #include <QTextStream>
 
-#include <memory>
 
 using namespace stereoavoid;
 
@@ -50,38 +47,6 @@ void setApplicationInfo()
     QCoreApplication::setApplicationName(QString::fromLatin1(kApplicationName));
     QCoreApplication::setApplicationVersion(QString::fromLatin1(kVersion));
     QCoreApplication::setOrganizationName(QStringLiteral("StereoAvoid"));
-}
-
-int runGui(const RunOptions &options, QTextStream &err)
-{
-    // What the command line gets wrong ends the run here, as in the other modes.
-    const auto refuse = [&err](const StartFailure &failure) {
-        err << "stereo-avoid: " << QString::fromStdString(failure.message) << Qt::endl;
-        return failure.exitCode;
-    };
-    const StartingSettings start = startingSettings(options, QSettings().value(UiSettings::kLastSettings).toString());
-    Pipeline pipeline;
-    MainWindow window(pipeline, start.settings);
-    if (auto started = startSource(window, pipeline, options, false); !started) {
-        if (!started.error().sourceUnavailable)
-            return refuse(started.error());
-        // A source that cannot be had (no camera, a missing file) is said in the window, which
-        // stays open for the operator to choose another.
-        window.sourcePanel()->setMessage(QString::fromStdString(started.error().message), true);
-    }
-    // Outputs the window cannot offer again later: refused at once.
-    const auto writeFailed = [&window](const QString &message) {
-        window.sourcePanel()->setMessage(message, true);
-        window.statusBar()->showMessage(message, 10000);
-    };
-    if (auto outputs = startOutputs(window, pipeline, options, writeFailed); !outputs)
-        return refuse(outputs.error());
-    if (!start.note.isEmpty())
-        window.statusBar()->showMessage(start.note, 10000);
-    window.show();
-    const int code = QCoreApplication::exec();
-    pipeline.stop();
-    return code;
 }
 
 } // namespace
@@ -167,5 +132,5 @@ int main(int argc, char **argv)
     setApplicationInfo();
     if (options.mode == RunOptions::Mode::Screenshot)
         return runScreenshots(options, out, err);
-    return runGui(options, err);
+    return runWindow(options, err, QSettings().value(UiSettings::kLastSettings).toString());
 }

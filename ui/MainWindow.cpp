@@ -91,11 +91,13 @@ MainWindow::MainWindow(Pipeline &pipeline, const Settings &settings, QWidget *pa
     connect(m_stopButton, &StopButton::releaseRequested, m_releaseAction, &QAction::trigger);
     connect(&m_pipeline, &Pipeline::sourceStatusChanged, m_sourcePanel, &SourcePanel::setStatus);
     connect(&m_pipeline, &Pipeline::errorOccurred, this, [this](const QString &message) {
+        m_sourceFailed = true;
         m_sourcePanel->setMessage(message, true);
         statusBar()->showMessage(message, 10000);
     });
     connect(&m_pipeline, &Pipeline::sourceEnded, this, [this](const QString &message) {
-        m_sourcePanel->setMessage(tr("ended: %1").arg(message), false);
+        if (!m_sourceFailed) // an error stays in sight: it says why the source ended where it did
+            m_sourcePanel->setMessage(tr("ended: %1").arg(message), false);
     });
     connect(&m_pipeline, &Pipeline::recordingStopped, this, [this](const QString &message) {
         m_sourcePanel->setRecording(false);
@@ -364,9 +366,14 @@ bool MainWindow::loadCalibration(const QString &path)
         m_sourcePanel->setMessage(qs(calibration.error()), true);
         return false;
     }
-    m_userCalibration = true;
-    useCalibration(std::move(*calibration), path);
+    setChosenCalibration(std::move(*calibration), path);
     return true;
+}
+
+void MainWindow::setChosenCalibration(std::optional<StereoCalibration> calibration, const QString &origin)
+{
+    m_userCalibration = true;
+    useCalibration(std::move(calibration), origin);
 }
 
 bool MainWindow::openSource(const SourceChoice &choice)
@@ -378,28 +385,35 @@ bool MainWindow::openSource(const SourceChoice &choice)
     // The camera settings of the command line or a profile, for a camera; files take none.
     if (checkCameraSettings(choice.spec.toStdString(), m_settings.camera))
         options.camera = m_settings.camera;
-    if (choice.spec.isEmpty() && (choice.left.isEmpty() || choice.right.isEmpty())) {
-        m_sourcePanel->setMessage(tr("a stereo pair needs a left and a right image"), true);
+    const auto refuse = [this](SourceError::Kind kind, const QString &message) {
+        m_openFailure = SourceError{kind, message.toStdString()};
+        m_sourcePanel->setMessage(message, true); // the current source stays
         return false;
-    }
+    };
+    if (choice.spec.isEmpty() && (choice.left.isEmpty() || choice.right.isEmpty()))
+        return refuse(SourceError::Kind::BadSpec, tr("a stereo pair needs a left and a right image"));
     auto opened = openInBackground(choice, options);
-    if (!opened) {
-        m_sourcePanel->setMessage(opened.error(), true); // the current source stays
-        return false;
-    }
+    if (!opened)
+        return refuse(opened.error().kind, qs(opened.error().message));
     std::unique_ptr<FrameSource> source = std::move(*opened);
     QString description;
     description = qs(source->description());
     if (!m_userCalibration) {
+        // A calibration that comes with the source and cannot be read is refused with it, as
+        // headless refuses it: frames would otherwise play unrectified without a word.
         std::optional<StereoCalibration> calibration;
         if (const std::string file = source->calibrationFile(); !file.empty()) {
-            if (auto read = readCalibration(file))
-                calibration = std::move(*read);
-            else
-                m_sourcePanel->setMessage(qs(read.error()), true);
+            auto read = readCalibration(file);
+            if (!read) {
+                source->close();
+                return refuse(SourceError::Kind::Unavailable, qs(read.error()));
+            }
+            calibration = std::move(*read);
         }
         useCalibration(std::move(calibration), QString());
     }
+    m_openFailure = {};
+    m_sourceFailed = false;
     // The pipeline keeps the source until the next setSource(): the panel lets go of the old one first.
     CameraControls *controls = source->cameraControls();
     m_cameraPanel->setControls(nullptr, QString());
@@ -425,7 +439,7 @@ bool MainWindow::openSource(const SourceChoice &choice)
     return true;
 }
 
-std::expected<std::unique_ptr<FrameSource>, QString> MainWindow::openInBackground(const SourceChoice &choice,
+std::expected<std::unique_ptr<FrameSource>, SourceError> MainWindow::openInBackground(const SourceChoice &choice,
                                                                              const SourceOptions &options)
 {
     if (m_waitingOpen) { // the operator asked for another source meanwhile: that one is dropped
@@ -453,9 +467,10 @@ std::expected<std::unique_ptr<FrameSource>, QString> MainWindow::openInBackgroun
         m_sourcePanel->setMessage(message, false);
     }
     if (!outcome)
-        return std::unexpected(tr("opening cancelled; the source before stays"));
+        return std::unexpected(SourceError{SourceError::Kind::Unavailable,
+                                           tr("opening cancelled; the source before stays").toStdString()});
     if (!*outcome)
-        return std::unexpected(qs(outcome->error().message));
+        return std::unexpected(outcome->error());
     return std::move(**outcome);
 }
 

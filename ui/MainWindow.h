@@ -52,9 +52,12 @@ public:
     ~MainWindow() override;
 
     // Opens a source and hands it to the pipeline; errors are shown in the source panel and the
-    // current source stays. The opening runs in the background while the window goes on
-    // (processing events until it ends); the panel's Cancel opening ends it.
+    // current source stays (lastOpenFailure() says why, and of which kind). A source whose own
+    // calibration cannot be read is refused, unless a calibration was chosen. The opening runs in
+    // the background while the window goes on (processing events until it ends); the panel's
+    // Cancel opening ends it.
     bool openSource(const SourceChoice &choice);
+    const SourceError &lastOpenFailure() const { return m_openFailure; }
     void cancelOpening();
     bool isOpening() const { return m_waitingOpen != nullptr; }
     // Tests stand in a camera that takes its time; by default the source factory.
@@ -62,6 +65,9 @@ public:
     void setSourceFactory(SourceFactory factory) { m_sourceFactory = std::move(factory); }
     // A calibration chosen by the operator (overrides the one that came with the source).
     bool loadCalibration(const QString &path);
+    // A calibration chosen on the command line, already read: it overrides the source's as
+    // loadCalibration() does; none means that the source's is not read either.
+    void setChosenCalibration(std::optional<StereoCalibration> calibration, const QString &origin);
     // The calibration wizard beside the window, fed with the source's raw pairs.
     CalibrationWizard *openCalibrationWizard();
     // The operator's choice of the views' arrangement; until one is made, whichever shows the
@@ -121,8 +127,8 @@ private:
     void render();
     void updateTeleopView(const PipelineResult &result, const QImage &reference);
 
-    std::expected<std::unique_ptr<FrameSource>, QString> openInBackground(const SourceChoice &choice,
-                                                                         const SourceOptions &options);
+    std::expected<std::unique_ptr<FrameSource>, SourceError> openInBackground(const SourceChoice &choice,
+                                                                             const SourceOptions &options);
 
     Pipeline &m_pipeline;
     SourceOpening m_opening;
@@ -133,6 +139,8 @@ private:
     std::optional<StereoCalibration> m_calibration;
     std::optional<CameraMount> m_sourceMount;
     bool m_userCalibration = false;
+    SourceError m_openFailure;
+    bool m_sourceFailed = false; // the playing source had an error
     QString m_sourceDescription;
 
     ViewPair *m_views = nullptr;

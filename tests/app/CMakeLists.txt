@@ -9,3 +9,4 @@ target_compile_definitions(tst_cli PRIVATE STEREOAVOID_EXECUTABLE="$<TARGET_FILE
 add_dependencies(tst_cli stereo-avoid)
 stereoavoid_add_test(tst_simcli SOURCES tst_simcli.cpp LIBRARIES stereoavoid_program_run Qt6::Gui)
 add_dependencies(tst_simcli stereo-avoid)
+stereoavoid_add_test(tst_windowrun SOURCES tst_windowrun.cpp LIBRARIES stereoavoid_app_gui)

@@ -5,7 +5,7 @@
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
 
-Run run(const QStringList &arguments)
+Run run(const QStringList &arguments, const QList<QPair<QString, QString>> &extra)
 {
     QProcess process;
     // Without a runtime folder Qt warns on stderr, which would hide whether ours is one line.
@@ -15,6 +15,8 @@ Run run(const QStringList &arguments)
         QFile::setPermissions(runtime.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
         environment.insert(QStringLiteral("XDG_RUNTIME_DIR"), runtime.path());
     }
+    for (const auto &[name, value] : extra)
+        environment.insert(name, value);
     process.setProcessEnvironment(environment);
     process.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
     Run r;

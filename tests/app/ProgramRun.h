@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QByteArray>
+#include <QList>
+#include <QPair>
 #include <QStringList>
 
 // The stereo-avoid program run as a user runs it, for the tests of its command line.
@@ -10,4 +12,5 @@ struct Run {
     QByteArray err;
 };
 
-Run run(const QStringList &arguments);
+// `environment`: variables set for this run only, over the test's own environment.
+Run run(const QStringList &arguments, const QList<QPair<QString, QString>> &environment = {});

@@ -26,6 +26,53 @@ namespace {
 const QString kTeddy = QStringLiteral(STEREOAVOID_TESTS_DATA "/middlebury-teddy/disp2.png");
 const QString kBumblebee = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
 
+// A recording written by hand: session.json, `pairs` of the sample's pairs in frames/ named by
+// frames.jsonl, then `moreLines`; with `calibration`, calibration.yaml holds it.
+QString writeRecording(const QString &folder, int pairs, const QByteArray &moreLines, const QByteArray &calibration = {})
+{
+    QDir dir(folder);
+    if (!dir.mkpath(QStringLiteral("frames")))
+        return {};
+    QByteArray session = R"({"format":"stereoavoid-session","version":1)";
+    if (!calibration.isEmpty()) {
+        QFile yaml(dir.filePath(QStringLiteral("calibration.yaml")));
+        if (!yaml.open(QIODevice::WriteOnly) || yaml.write(calibration) != calibration.size())
+            return {};
+        session += R"(,"calibration":"calibration.yaml")";
+    }
+    QFile sessionFile(dir.filePath(QStringLiteral("session.json")));
+    if (!sessionFile.open(QIODevice::WriteOnly) || sessionFile.write(session + "}\n") <= 0)
+        return {};
+    QByteArray lines;
+    const QStringList scenes{"chair01", "garden01", "lantern01"};
+    for (int i = 0; i < pairs; ++i) {
+        for (const char *side : {"left", "right"}) {
+            if (!QFile::copy(kBumblebee + scenes[i] + "_" + side + ".jpg", dir.filePath("frames/" + scenes[i] + "_" + side + ".jpg")))
+                return {};
+        }
+        lines += QStringLiteral(R"({"sequence":%1,"left":"frames/%2_left.jpg","right":"frames/%2_right.jpg"})")
+                     .arg(i)
+                     .arg(scenes[i])
+                     .toUtf8()
+            + '\n';
+    }
+    QFile frames(dir.filePath(QStringLiteral("frames.jsonl")));
+    if (!frames.open(QIODevice::WriteOnly) || frames.write(lines + moreLines) != lines.size() + moreLines.size())
+        return {};
+    return folder;
+}
+
+// The program's own lines on stderr, without what Qt's offscreen platform says about itself.
+QStringList ourLines(const QByteArray &err)
+{
+    QStringList lines;
+    for (const QString &line : QString::fromUtf8(err).split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+        if (line.startsWith(QLatin1String("stereo-avoid: ")))
+            lines << line;
+    }
+    return lines;
+}
+
 } // namespace
 
 class TestCli : public QObject
@@ -663,6 +710,140 @@ private slots:
         const Run replayed = run({"--headless", "--source", "replay:" + session, "--fps", "0"});
         QCOMPARE(replayed.exitCode, 0);
         QCOMPARE(replayed.out.count('\n'), 3); // every frame from the first
+    }
+
+    // What the command line names and cannot work ends every mode the same way, before a window
+    // opens: headless's exit code and its one line on stderr, word for word.
+    void everyModeEndsAsHeadlessDoes_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("message"); // the start of the line after "stereo-avoid: "
+        const QString outside = m_dir.filePath(QStringLiteral("outside-left.jpg"));
+        QFile::copy(kBumblebee + "wall01_left.jpg", outside);
+        const QString brokenCalibration = writeRecording(m_dir.filePath(QStringLiteral("replay-broken-calibration")), 2, {},
+                                                         "garbage: [\n");
+        const QString outsideOnly = writeRecording(m_dir.filePath(QStringLiteral("replay-outside")), 0,
+                                                   R"({"left":"../outside-left.jpg","right":"../outside-left.jpg"})" "\n");
+        const QString plainFile = m_dir.filePath(QStringLiteral("plain-file"));
+        std::ofstream(plainFile.toStdString()) << "not a folder\n";
+
+        QTest::newRow("an unknown kind of source") << QStringList{"--source", "foo:bar"} << 2
+                                                   << "--source: 'foo:bar' is not a source; allowed:";
+        QTest::newRow("a course swapped") << QStringList{"--source", "sim:corridor", "--swap-left-right"} << 2
+                                          << "--swap-left-right: sim:corridor renders its pair the right way round";
+        QTest::newRow("a stream to a host that is not there")
+            << QStringList{"--frames", "1", "--udp", "nosuch.invalid:5600"} << 2 << "--udp: cannot resolve 'nosuch.invalid'";
+        QTest::newRow("a calibration that is not one")
+            << QStringList{"--calibration", kBumblebee + "notes.txt"} << 3
+            << kBumblebee + "notes.txt: cannot be parsed as YAML or XML (line 3";
+        QTest::newRow("a replay with a broken calibration")
+            << QStringList{"--source", "replay:" + brokenCalibration} << 3
+            << brokenCalibration + "/calibration.yaml: cannot be parsed as YAML or XML";
+        QTest::newRow("a replay of a file outside it")
+            << QStringList{"--source", "replay:" + outsideOnly} << 3
+            << outsideOnly + R"(/frames.jsonl:1: "left" names ../outside-left.jpg, outside the recording)";
+        QTest::newRow("a missing folder") << QStringList{"--source", "dir:/no/such/folder"} << 3 << "/no/such/folder";
+        QTest::newRow("a recording into a file") << QStringList{"--record", plainFile} << 3
+                                                 << plainFile + ": cannot create the recording folder";
+        QTest::newRow("saved maps into a missing folder")
+            << QStringList{"--save-disparity", "/no/such/folder/d.png"} << 3
+            << "/no/such/folder/d.png: cannot be written (there is no folder /no/such/folder)";
+    }
+
+    void everyModeEndsAsHeadlessDoes()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(int, exitCode);
+        QFETCH(QString, message);
+        QTemporaryDir config; // the window's last run's settings: none
+        const QList<QPair<QString, QString>> environment{{"QT_QPA_PLATFORM", "offscreen"}, {"XDG_CONFIG_HOME", config.path()}};
+        const Run headless = run(QStringList{"--headless"} + arguments, environment);
+        QCOMPARE(headless.exitCode, exitCode);
+        QVERIFY2(headless.err.startsWith("stereo-avoid: " + message.toUtf8()), headless.err.constData());
+        QCOMPARE(headless.err.count('\n'), 1);
+        const QString shots = m_dir.filePath(QStringLiteral("never-shot"));
+        for (const QStringList &mode : {QStringList{"--screenshot", shots}, QStringList{}}) {
+            const Run r = run(mode + arguments, environment);
+            const QByteArray what = (mode.isEmpty() ? "the window: " : "screenshots: ") + r.err;
+            QVERIFY2(r.exitCode == exitCode, qPrintable(what + " exit " + QByteArray::number(r.exitCode)));
+            QVERIFY2(r.err == headless.err, what.constData()); // word for word, one line
+            QVERIFY(r.out.isEmpty());
+        }
+        QVERIFY(QDir(shots).isEmpty());
+    }
+
+    // A recording whose third line leads outside it: the two frames before it play in every
+    // mode, then the line is named; headless and screenshot runs end with exit 3, the window says it
+    // on stderr and in the window and stays open.
+    void aBadReplayLineAfterGoodFrames()
+    {
+        const QString folder = writeRecording(m_dir.filePath(QStringLiteral("replay-bad-third")), 2,
+                                              R"({"left":"/etc/passwd","right":"frames/chair01_right.jpg"})" "\n");
+        QVERIFY(!folder.isEmpty());
+        const QString line = QStringLiteral("stereo-avoid: ") + folder
+            + R"(/frames.jsonl:3: "left" names /etc/passwd, outside the recording)";
+        const QStringList replay{"--source", "replay:" + folder, "--fps", "0"};
+        for (int attempt = 0; attempt < 2; ++attempt) { // the last frame before the error is never lost
+            const Run headless = run(QStringList{"--headless"} + replay);
+            QCOMPARE(headless.exitCode, 3);
+            const QList<QByteArray> lines = headless.out.trimmed().split('\n');
+            QCOMPARE(lines.size(), 2);
+            QVERIFY(QJsonDocument::fromJson(lines[1]).object()["source"].toString().endsWith(QLatin1String("garden01_left.jpg")));
+            QCOMPARE(QString::fromUtf8(headless.err), line + '\n');
+        }
+        const QString shots = m_dir.filePath(QStringLiteral("bad-third-shots"));
+        const Run screenshots = run(QStringList{"--screenshot", shots} + replay, {{"QT_QPA_PLATFORM", "offscreen"}});
+        QCOMPARE(screenshots.exitCode, 3);
+        QCOMPARE(QDir(shots).entryList({"*.png"}, QDir::Files).size(), 2);
+        QCOMPARE(ourLines(screenshots.err), QStringList{line});
+
+        QTemporaryDir config;
+        QProcess window;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
+        window.setProcessEnvironment(environment);
+        QByteArray err;
+        connect(&window, &QProcess::readyReadStandardError, this, [&] { err += window.readAllStandardError(); });
+        window.start(QStringLiteral(STEREOAVOID_EXECUTABLE), replay);
+        QTRY_VERIFY_WITH_TIMEOUT(ourLines(err).contains(line), 20000);
+        QCOMPARE(window.state(), QProcess::Running);
+        window.kill();
+        window.waitForFinished();
+        QCOMPARE(ourLines(err), QStringList{line});
+    }
+
+    // A map that cannot be written at the first frame (its path is a folder): headless and
+    // screenshot runs end with headless's line and exit 3; the window says it on stderr too.
+    void aMapThatCannotBeWrittenAtTheFirstFrame()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("map-is-a-folder.png"));
+        QVERIFY(QDir().mkpath(path));
+        const QStringList arguments{"--source", "dir:" + kBumblebee, "--fps", "0", "--frames", "1", "--save-disparity", path};
+        const Run headless = run(QStringList{"--headless"} + arguments);
+        QCOMPARE(headless.exitCode, 3);
+        QVERIFY2(headless.err.startsWith("stereo-avoid: " + path.toUtf8() + ": cannot be written"), headless.err.constData());
+        QCOMPARE(headless.err.count('\n'), 1);
+        const Run screenshots = run(QStringList{"--screenshot", m_dir.filePath(QStringLiteral("map-shots"))} + arguments,
+                                    {{"QT_QPA_PLATFORM", "offscreen"}});
+        QCOMPARE(screenshots.exitCode, 3);
+        QCOMPARE(ourLines(screenshots.err), QStringList{QString::fromUtf8(headless.err.trimmed())});
+
+        QTemporaryDir config;
+        QProcess window;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
+        window.setProcessEnvironment(environment);
+        QByteArray err;
+        connect(&window, &QProcess::readyReadStandardError, this, [&] { err += window.readAllStandardError(); });
+        window.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
+        QTRY_VERIFY_WITH_TIMEOUT(!ourLines(err).isEmpty(), 20000);
+        QCOMPARE(window.state(), QProcess::Running);
+        window.kill();
+        window.waitForFinished();
+        QCOMPARE(ourLines(err), QStringList{QString::fromUtf8(headless.err.trimmed())});
     }
 
     void profiles()

@@ -20,9 +20,11 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QSlider>
+#include <QStatusBar>
 #include <QListWidget>
 #include <QRegularExpression>
 #include <QSettings>
@@ -160,6 +162,80 @@ private slots:
         QVERIFY(current->text().contains(QLatin1String("sample")));
         QVERIFY(!window.loadCalibration(QStringLiteral("/no/calibration.yaml")));
         QVERIFY(state->text().contains(QLatin1String("/no/calibration.yaml")));
+        pipeline.stop();
+    }
+
+    // A recording whose calibration cannot be read is refused as headless refuses it, with the
+    // reader's message; the source before stays. With a calibration chosen, it plays.
+    void aRecordingWithABrokenCalibrationIsRefused()
+    {
+        QTemporaryDir recording;
+        const QString pairs = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
+        QVERIFY(QDir(recording.path()).mkpath(QStringLiteral("frames")));
+        QVERIFY(QFile::copy(pairs + "chair01_left.jpg", recording.filePath("frames/0_left.jpg")));
+        QVERIFY(QFile::copy(pairs + "chair01_right.jpg", recording.filePath("frames/0_right.jpg")));
+        for (const auto &[name, text] : {std::pair{"session.json", QByteArray(R"({"format":"stereoavoid-session","version":1,"calibration":"calibration.yaml"})")},
+                                         std::pair{"calibration.yaml", QByteArray("garbage: [\n")},
+                                         std::pair{"frames.jsonl", QByteArray(R"({"left":"frames/0_left.jpg","right":"frames/0_right.jpg"})" "\n")}}) {
+            QFile f(recording.filePath(QLatin1String(name)));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        QVERIFY(window.openSource(sample));
+        SourceChoice replay;
+        replay.spec = QStringLiteral("replay:") + recording.path();
+        QVERIFY(!window.openSource(replay));
+        const QString expected = recording.path()
+            + QStringLiteral("/calibration.yaml: cannot be parsed as YAML or XML (line 1: Missing , between the elements)");
+        QCOMPARE(QString::fromStdString(window.lastOpenFailure().message), expected);
+        QVERIFY(window.lastOpenFailure().kind == SourceError::Kind::Unavailable);
+        auto *state = window.sourcePanel()->findChild<QLabel *>(QStringLiteral("sourceState"));
+        QVERIFY2(state->text().contains(expected.toHtmlEscaped()), qPrintable(state->text()));
+        auto *current = window.sourcePanel()->findChild<QLabel *>(QStringLiteral("currentSource"));
+        QVERIFY(current->text().contains(QLatin1String("sample")));
+        QVERIFY(window.calibration()); // the sample's, still
+
+        QVERIFY(window.loadCalibration(pairs + "stereo.yaml"));
+        QVERIFY(window.openSource(replay));
+        QVERIFY(current->text().contains(recording.path()));
+        pipeline.stop();
+    }
+
+    // A bad line of a recording, after its good frames: the window shows each frame, then says
+    // the line, with the file and its number.
+    void aBadRecordingLineIsSaidAfterTheFramesBeforeIt()
+    {
+        QTemporaryDir recording;
+        const QString pairs = QStringLiteral(STEREOAVOID_TEST_DATA "/bumblebee2/");
+        QVERIFY(QDir(recording.path()).mkpath(QStringLiteral("frames")));
+        QVERIFY(QFile::copy(pairs + "chair01_left.jpg", recording.filePath("frames/0_left.jpg")));
+        QVERIFY(QFile::copy(pairs + "chair01_right.jpg", recording.filePath("frames/0_right.jpg")));
+        for (const auto &[name, text] :
+             {std::pair{"session.json", QByteArray(R"({"format":"stereoavoid-session","version":1})")},
+              std::pair{"frames.jsonl", QByteArray(R"({"left":"frames/0_left.jpg","right":"frames/0_right.jpg"})" "\n"
+                                                   R"({"left":7,"right":"frames/0_right.jpg"})" "\n")}}) {
+            QFile f(recording.filePath(QLatin1String(name)));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.setRenderEveryResult(true);
+        window.show();
+        SourceChoice replay;
+        replay.spec = QStringLiteral("replay:") + recording.path();
+        replay.framesPerSecond = 0.0;
+        QVERIFY(window.openSource(replay));
+        const QString expected = recording.path() + QStringLiteral(R"(/frames.jsonl:2: "left" is not a file name)");
+        QTRY_COMPARE_WITH_TIMEOUT(window.sourcePanel()->lastMessage(), expected, 20000);
+        QTRY_COMPARE_WITH_TIMEOUT(window.framesShown(), 1LL, 5000);
+        QVERIFY(window.shownResult()->frame.report.source.ends_with("/frames/0_left.jpg"));
+        QVERIFY(window.statusBar()->currentMessage().contains(expected));
         pipeline.stop();
     }
 
