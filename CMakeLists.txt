@@ -31,6 +31,20 @@ target_compile_options(stereoavoid_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 option(STEREOAVOID_BUILD_TESTS "Build the test suite and benchmarks" ON)
+# The fuzz preset: core and its libFuzzer targets only (docs/fuzzing.md), with clang's sanitizers.
+option(STEREOAVOID_FUZZ "Build only core and the libFuzzer targets of tests/fuzz" OFF)
+
+if(STEREOAVOID_FUZZ)
+    add_subdirectory(core)
+    # clang ignores the "#pragma GCC target" that builds the SAD kernels for AVX2 and AVX-512:
+    # these two files are told the build has them already, so that they take their plain path
+    # (the baseline kernel), and no code of the fuzz build needs more than the normal build's CPU.
+    set_source_files_properties(core/stereo/sad/SadBlockMatcherAvx2.cpp core/stereo/sad/SadBlockMatcherAvx512.cpp
+        DIRECTORY core/stereo PROPERTIES COMPILE_DEFINITIONS "__AVX2__;__AVX512BW__")
+    enable_testing()
+    add_subdirectory(tests/fuzz)
+    return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(ui)
