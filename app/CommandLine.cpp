@@ -64,6 +64,8 @@ constexpr OptionRow kOptions[] = {
      "Stereo calibration: OpenCV YAML/XML (M1 D1 M2 D2 R T ...), a ROS camera_info pair (left.yaml, right.yaml) or "
      "BoofCV stereo.yaml. Without it, pairs are taken as rectified."},
     {"save-disparity", "PATH", "Save the disparity map as a 16-bit PNG, value = round(d x 256), 0 = invalid."},
+    {"save-decision-map", "PATH",
+     "Save the map the decisions used (the disparity map after --fill) in the encoding of --save-disparity."},
     {"save-rectified", "DIR", "Save the rectified pair into DIR as NNNNNN_left.png and NNNNNN_right.png."},
     {"report", "FILE",
      "Write one row per frame into FILE.csv or FILE.jsonl: the source, every window's statistics, the three "
@@ -333,6 +335,7 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     o.calibrationFile = optionalText("calibration");
     o.sourceSpec = optionalText("source");
     o.saveDisparity = text("save-disparity");
+    o.saveDecisionMap = text("save-decision-map");
     o.saveRectifiedDir = text("save-rectified");
     o.recordDir = text("record");
     o.loop = given("loop");
@@ -357,6 +360,9 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (o.thresholdMetres && o.disparityFile)
         return usage(QStringLiteral("--threshold in metres needs a calibration to become pixels; a map given with "
                                     "--disparity has none"));
+    // A given map is decided on as it is (SPEC 4d): its holes are filled only when --fill asks.
+    if (o.disparityFile && !given("fill"))
+        o.settings.decision.fill.mode = FillMode::Off;
     if (o.disparityFile && given("downscale") && o.settings.downscale != 1)
         return usage(QStringLiteral("--downscale reduces stereo pairs before matching; a map given with --disparity "
                                     "is decided on at its own size"));

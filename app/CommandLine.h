@@ -44,6 +44,7 @@ struct RunOptions {
     std::vector<SweepAxis> sweeps; // --sweep NAME=..., repeatable; implies a run without a window
     QStringList evaluateCourses;   // --evaluate COURSE, repeatable
     QString saveDisparity;
+    QString saveDecisionMap; // --save-decision-map: the map after the fill of SPEC 4d
     QString saveRectifiedDir;
     QString logRules;
 

@@ -30,15 +30,18 @@ std::expected<FrameOutputs, std::string> FrameOutputs::open(const RunOptions &op
     FrameOutputs outputs;
     outputs.m_sequence = sequence;
     outputs.m_saveDisparity = options.saveDisparity;
+    outputs.m_saveDecisionMap = options.saveDecisionMap;
     outputs.m_saveRectifiedDir = options.saveRectifiedDir;
     // Found before the first frame, in every mode: a window would otherwise be open by then.
-    if (!options.saveDisparity.isEmpty()) {
-        const QFileInfo folder(QFileInfo(options.saveDisparity).absolutePath());
+    for (const QString &file : {options.saveDisparity, options.saveDecisionMap}) {
+        if (file.isEmpty())
+            continue;
+        const QFileInfo folder(QFileInfo(file).absolutePath());
         if (!folder.isDir())
-            return std::unexpected(options.saveDisparity.toStdString() + ": cannot be written (there is no folder "
+            return std::unexpected(file.toStdString() + ": cannot be written (there is no folder "
                                    + folder.filePath().toStdString() + ")");
         if (!folder.isWritable())
-            return std::unexpected(options.saveDisparity.toStdString() + ": cannot be written (the folder "
+            return std::unexpected(file.toStdString() + ": cannot be written (the folder "
                                    + folder.filePath().toStdString() + " is not writable)");
     }
     if (!options.saveRectifiedDir.isEmpty() && !QDir().mkpath(options.saveRectifiedDir))
@@ -59,6 +62,12 @@ std::expected<void, std::string> FrameOutputs::write(const FrameResult &result)
     if (!m_saveDisparity.isEmpty()) {
         const QString path = numberedPath(m_saveDisparity, frame, m_sequence);
         if (auto saved = writeDisparityPng(result.disparity, path.toStdString()); !saved)
+            return saved;
+    }
+    if (!m_saveDecisionMap.isEmpty()) {
+        const QString path = numberedPath(m_saveDecisionMap, frame, m_sequence);
+        const DisparityMap &used = result.decisionMap.empty() ? result.disparity : result.decisionMap;
+        if (auto saved = writeDisparityPng(used, path.toStdString()); !saved)
             return saved;
     }
     if (!m_saveRectifiedDir.isEmpty()) {

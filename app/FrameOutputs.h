@@ -11,7 +11,8 @@
 namespace stereoavoid {
 
 // What the command line asks to be written for each fresh frame, the same in every mode:
-// --report (a row), --save-disparity (a 16-bit PNG), --save-rectified (the rectified pair).
+// --report (a row), --save-disparity and --save-decision-map (16-bit PNGs), --save-rectified (the
+// rectified pair).
 class FrameOutputs
 {
 public:
@@ -21,11 +22,15 @@ public:
 
     // An error names the file that cannot be written.
     std::expected<void, std::string> write(const FrameResult &result);
-    bool isEmpty() const { return !m_report && m_saveDisparity.isEmpty() && m_saveRectifiedDir.isEmpty(); }
+    bool isEmpty() const
+    {
+        return !m_report && m_saveDisparity.isEmpty() && m_saveDecisionMap.isEmpty() && m_saveRectifiedDir.isEmpty();
+    }
 
 private:
     std::shared_ptr<ReportWriter> m_report; // shared: the outputs are copied into a Qt connection
     QString m_saveDisparity;
+    QString m_saveDecisionMap;
     QString m_saveRectifiedDir;
     bool m_sequence = false;
 };

@@ -121,6 +121,7 @@ std::expected<void, StartFailure> startFromCommandLine(MainWindow &window, Pipel
     // Files can wait for the processing, so that a report or saved maps hold every frame; a
     // camera cannot, and its newest frame always wins.
     const bool everyFrameWritten = !options.reportFile.isEmpty() || !options.saveDisparity.isEmpty()
+        || !options.saveDecisionMap.isEmpty()
         || !options.saveRectifiedDir.isEmpty();
     if (everyFrame || (everyFrameWritten && !namesACamera(options)))
         pipeline.setDelivery(Pipeline::Delivery::EveryFrame);

@@ -7,6 +7,7 @@ stereoavoid_add_module(decision
         DecisionParameters.h DecisionParameters.cpp
         FloorModel.h FloorModel.cpp
         GroundFit.h GroundFit.cpp
+        DecisionFill.h DecisionFill.cpp
         WindowStats.h WindowStats.cpp
         Decision.h Decision.cpp
         WindowHistogram.h WindowHistogram.cpp

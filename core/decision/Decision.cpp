@@ -96,8 +96,18 @@ FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parame
 
 FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters, GroundOutcome ground)
 {
+    if (parameters.fill.mode == FillMode::Off)
+        return evaluate(map, map, parameters, std::move(ground));
+    DisparityMap used;
+    fillForDecision(map, parameters.fill, used);
+    return evaluate(used, map, parameters, std::move(ground));
+}
+
+FrameDecision evaluate(const DisparityMap &used, const DisparityMap &raw, const DecisionParameters &parameters,
+                       GroundOutcome ground)
+{
     FrameDecision result =
-        evaluate(computeWindowStats(map, parameters.threshold, parameters.band, ground.floor), parameters);
+        evaluate(computeWindowStats(used, parameters.threshold, parameters.band, ground.floor, &raw), parameters);
     result.ground = std::move(ground);
     return result;
 }

@@ -35,8 +35,13 @@ struct FrameDecision {
     Direction suggestion = Direction::Forward;
 };
 
-// With a ground outcome, its floor is labelled (SPEC 4b) and the outcome is kept in the result.
+// SPEC 4d's steps on the matcher's raw map: the fill of parameters.fill, then statistics and
+// decisions on the filled map with the known share from the raw one. With a ground outcome, its
+// floor is labelled (SPEC 4b) and the outcome is kept in the result.
 FrameDecision evaluate(const DisparityMap &map, const DecisionParameters &parameters, GroundOutcome ground = {});
+// The same after the fill: `used` is `raw` filled (or `raw` itself when nothing was filled).
+FrameDecision evaluate(const DisparityMap &used, const DisparityMap &raw, const DecisionParameters &parameters,
+                       GroundOutcome ground);
 FrameDecision evaluate(const FrameStats &stats, const DecisionParameters &parameters);
 
 } // namespace stereoavoid

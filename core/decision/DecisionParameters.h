@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/decision/DecisionFill.h"
 #include "core/decision/GroundParameters.h"
 
 #include <optional>
@@ -35,6 +36,8 @@ struct DecisionParameters {
     double minKnown = 0.25;
     // Floor pixels are not obstacles (SPEC 4b).
     GroundParameters ground;
+    // Holes filled for the decision (SPEC 4d); the known share still reads the raw map.
+    FillParameters fill;
 
     bool operator==(const DecisionParameters &) const = default;
 };

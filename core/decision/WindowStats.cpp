@@ -112,17 +112,12 @@ std::array<WindowStats, kWindowCount> windowColumns(int width)
     return windows;
 }
 
-FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band, const FloorProfile &floor)
-{
-    FrameStats stats;
-    stats.width = map.width();
-    stats.height = map.height();
-    stats.rows = rowsOfBand(band, map.height());
-    stats.threshold = threshold;
-    stats.blindColumns = std::clamp(map.blindColumns, 0, map.width());
-    stats.windows = windowColumns(map.width());
+namespace {
 
-    const float t = floatThreshold(threshold);
+// The band's totals of one map, per window.
+std::array<RunTotals, kWindowCount> bandTotals(const DisparityMap &map, const FrameStats &stats, float t,
+                                               const FloorProfile &floor)
+{
     std::array<RunTotals, kWindowCount> totals{};
     for (int y = stats.rows.top; y < stats.rows.bottom; ++y) {
         const float *row = map.pixels.ptr<float>(y);
@@ -140,6 +135,27 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
                 accumulateRun(row + begin, end - begin, t, totals[k]);
         }
     }
+    return totals;
+}
+
+} // namespace
+
+FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band, const FloorProfile &floor,
+                              const DisparityMap *matched)
+{
+    FrameStats stats;
+    stats.width = map.width();
+    stats.height = map.height();
+    stats.rows = rowsOfBand(band, map.height());
+    stats.threshold = threshold;
+    stats.blindColumns = std::clamp(map.blindColumns, 0, map.width());
+    stats.windows = windowColumns(map.width());
+
+    const float t = floatThreshold(threshold);
+    const std::array<RunTotals, kWindowCount> totals = bandTotals(map, stats, t, floor);
+    const bool ownMatch = matched == nullptr || matched == &map;
+    CV_Assert(ownMatch || matched->pixels.size == map.pixels.size);
+    const std::array<RunTotals, kWindowCount> raw = ownMatch ? totals : bandTotals(*matched, stats, t, floor);
 
     const std::int64_t rows = std::max(0, stats.rows.count());
     for (int k = 0; k < kWindowCount; ++k) {
@@ -149,6 +165,8 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
         w.above = totals[k].above;
         w.floor = totals[k].floor;
         w.sum = totals[k].sum;
+        w.filled = w.valid - raw[k].valid;
+        w.filledFloor = w.floor - raw[k].floor;
         const int blindEnd = std::clamp(map.blindColumns, w.x, w.x + w.width);
         w.blind = rows * (blindEnd - w.x);
     }
@@ -157,8 +175,9 @@ FrameStats computeWindowStats(const DisparityMap &map, double threshold, const B
 
 double knownShare(const WindowStats &w)
 {
-    const std::int64_t seen = w.pixels - w.floor;
-    return seen > 0 ? static_cast<double>(w.valid - w.floor) / static_cast<double>(seen) : 1.0;
+    const std::int64_t matched = w.valid - w.filled, matchedFloor = w.floor - w.filledFloor;
+    const std::int64_t seen = w.pixels - matchedFloor;
+    return seen > 0 ? static_cast<double>(matched - matchedFloor) / static_cast<double>(seen) : 1.0;
 }
 
 WindowSummary summarize(const WindowStats &w, InvalidPolicy policy, double maxDisparity, double minKnown)

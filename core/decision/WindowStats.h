@@ -36,6 +36,10 @@ struct WindowStats {
     std::int64_t floor = 0;  // F: valid pixels that are floor (SPEC 4b); they count as disparity 0
     std::int64_t blind = 0;  // pixels in columns where the matcher searched nothing
     double sum = 0.0;        // S: sum of valid disparities, floor pixels as 0
+    // Of valid and floor, the pixels the fill of SPEC 4d gave a disparity: the known share leaves
+    // them out, so a filled hole never makes a window look known.
+    std::int64_t filled = 0;
+    std::int64_t filledFloor = 0;
 };
 
 struct FrameStats {
@@ -51,8 +55,9 @@ struct FrameStats {
 std::array<WindowStats, kWindowCount> windowColumns(int width);
 
 // One pass over the band of the map; with a floor profile, floor pixels count as disparity 0.
+// `matched` is the matcher's raw map when `map` is its fill (SPEC 4d); null when they are one.
 FrameStats computeWindowStats(const DisparityMap &map, double threshold, const Band &band,
-                              const FloorProfile &floor = {});
+                              const FloorProfile &floor = {}, const DisparityMap *matched = nullptr);
 
 // What the decision methods read of a window once the invalid policy is applied.
 struct WindowSummary {
@@ -63,8 +68,9 @@ struct WindowSummary {
     bool unknown = false;    // q below min-known: never an outcome
 };
 
-// q = (V - F) / (N - F) (SPEC 4a: floor pixels leave both terms, so a textured floor never makes a
-// textureless wall above it look known); 1 for a window without pixels or all floor.
+// q = (V - F) / (N - F) over what the matcher matched (SPEC 4a: floor pixels leave both terms, so a
+// textured floor never makes a textureless wall above it look known); 1 for a window without
+// pixels or all floor.
 double knownShare(const WindowStats &stats);
 
 // Section 3's mean, fraction and A, and section 4a's known share; minKnown 0 marks nothing unknown.

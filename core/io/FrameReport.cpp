@@ -34,6 +34,7 @@ QJsonObject toJson(const FrameReport &report)
             {"fraction", s.fraction},
             {"blind", static_cast<qint64>(w.blind)},
             {"floor", static_cast<qint64>(w.floor)},
+            {"filled", static_cast<qint64>(w.filled)},
             {"known", s.known},
             {"unknown", s.unknown},
         };
@@ -62,6 +63,7 @@ QJsonObject toJson(const FrameReport &report)
         {"rate", p.rate},
         {"invalid", text(toString(p.invalid))},
         {"min_known", p.minKnown},
+        {"fill", QJsonObject{{"mode", text(toString(p.fill.mode))}, {"max_run_px", p.fill.maxRun}}},
         {"band", QJsonArray{stats.rows.top, stats.rows.bottom}},
         {"windows", windows},
         {"decisions", QJsonObject{{"mean", text(toString(d.mean))},

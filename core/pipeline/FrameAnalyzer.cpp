@@ -142,16 +142,43 @@ GroundOutcome FrameAnalyzer::groundFor(const FrameResult &previous, const Decisi
     return outcome;
 }
 
+cv::Mat1f FrameAnalyzer::decisionPixels(cv::Size size) const
+{
+    constexpr std::size_t kKept = 8; // results in flight: queued, shown, recorded
+    for (cv::Mat1f &pixels : m_decisionPixels) {
+        // Held by this list alone: no result shares it (reference counts are atomic).
+        if (pixels.size() == size && pixels.u != nullptr && pixels.u->refcount == 1)
+            return pixels;
+    }
+    cv::Mat1f fresh(size);
+    if (m_decisionPixels.size() >= kKept)
+        m_decisionPixels.erase(m_decisionPixels.begin());
+    m_decisionPixels.push_back(fresh);
+    return fresh;
+}
+
 FrameResult FrameAnalyzer::decideAgain(const FrameResult &previous, const DecisionParameters &parameters) const
 {
     FrameResult result = previous;
     const auto start = std::chrono::steady_clock::now();
     result.report.parameters = parameters;
-    result.report.decision = evaluate(result.disparity, parameters, groundFor(previous, parameters));
-    if (result.report.simulation && !result.groundTruth.empty())
-        result.report.simulation->groundTruth =
-            evaluate(result.groundTruth, parameters, result.report.decision.ground).decisions;
-    setTiming(result.report, "decide", millisecondsSince(start));
+    result.decisionMap = result.disparity; // shares the pixels: nothing to fill
+    if (parameters.fill.mode != FillMode::Off) {
+        result.decisionMap = {};
+        result.decisionMap.pixels = decisionPixels(result.disparity.pixels.size());
+        fillForDecision(result.disparity, parameters.fill, result.decisionMap);
+        setTiming(result.report, "fill", millisecondsSince(start));
+    }
+    const auto decideStart = std::chrono::steady_clock::now();
+    result.report.decision =
+        evaluate(result.decisionMap, result.disparity, parameters, groundFor(previous, parameters));
+    if (result.report.simulation && !result.groundTruth.empty()) {
+        // The exact map has no holes to fill.
+        DecisionParameters exact = parameters;
+        exact.fill.mode = FillMode::Off;
+        result.report.simulation->groundTruth = evaluate(result.groundTruth, exact, result.report.decision.ground).decisions;
+    }
+    setTiming(result.report, "decide", millisecondsSince(decideStart));
     return result;
 }
 

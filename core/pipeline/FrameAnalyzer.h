@@ -21,7 +21,8 @@ struct FrameResult {
     RectifiedView view;     // the full-size rectified left image for display, made by view.image() on request
     cv::Mat rawLeft;        // the pair as captured (shared, not copied): calibration needs it raw
     cv::Mat rawRight;
-    DisparityMap disparity;
+    DisparityMap disparity;   // the matcher's raw map
+    DisparityMap decisionMap; // the map the decisions used: the raw map after the fill of SPEC 4d
     DisparityMap groundTruth; // a simulated frame's exact map at the processed size; else empty
     std::optional<FloorGeometry> floorGeometry; // of the calibration at the processed size, when calibrated
     std::optional<CameraMount> sourceMount;     // the mount the source knows (a simulated camera's)
@@ -56,6 +57,12 @@ private:
     // Off, model or fit for one map; `previous` holds the fit of analyze() when there was one.
     GroundOutcome groundFor(const FrameResult &previous, const DecisionParameters &parameters) const;
 
+    // The decision map's pixels, each reused once no result holds it any more: a fresh map costs a
+    // page fault per 4 KB, about 6 ms a frame at 640x480 on a virtual machine. decideAgain runs
+    // on the analyzer's own thread only.
+    cv::Mat1f decisionPixels(cv::Size size) const;
+
+    mutable std::vector<cv::Mat1f> m_decisionPixels;
     Settings m_settings;
     StereoProcessor m_processor;
     MapHealth m_health;

@@ -45,7 +45,7 @@ std::expected<SweepAxis, std::string> parseSweepAxis(std::string_view text)
     // Decision and ground settings: they re-decide on a frame's map; the matcher's would match again.
     if (!spec || (spec->group != "decision" && spec->group != "ground") || spec->kind == ParameterKind::Fractions)
         return std::unexpected("--sweep: '" + axis.key + "' cannot be swept; allowed: threshold, rate, method, invalid, "
-                               "min-known, ground, camera-height, camera-pitch, ground-tolerance");
+                               "min-known, fill, fill-max-run, ground, camera-height, camera-pitch, ground-tolerance");
 
     if (spec->kind == ParameterKind::Choice) {
         for (std::string_view v : split(values, ','))

@@ -179,6 +179,15 @@ std::vector<ParameterSpec> makeTable()
                         "a window where less than this share of the pixels was matched is unknown: never "
                         "chosen, and stop when all three are (0: the paper's behaviour, every window known)",
                         [](Settings &s) -> auto & { return s.decision.minKnown; }));
+    t.push_back(choiceRow("fill", "Fill holes", "decision", {"near", "far", "off"},
+                          "for the decision only, a run of unmatched pixels on a row between two matched ones takes "
+                          "the nearer (near: errs toward an obstacle) or farther of the two; the known share still "
+                          "counts it unmatched. Default near for computed maps, off for maps given with --disparity",
+                          [](Settings &s) -> auto & { return s.decision.fill.mode; }, fillModeFromString));
+    t.push_back(integerRow("fill-max-run", "Longest filled run", "decision", 1.0, 4096.0, "px",
+                           "runs of unmatched pixels longer than this stay unmatched, in pixels at the processed "
+                           "resolution",
+                           [](Settings &s) -> auto & { return s.decision.fill.maxRun; }));
     {
         ParameterSpec p;
         p.key = "band";

@@ -287,9 +287,10 @@ private slots:
     {
         const QString rectified = m_dir.filePath(QStringLiteral("rectified"));
         const QString disparity = m_dir.filePath(QStringLiteral("chair-disparity.png"));
+        const QString decisionMap = m_dir.filePath(QStringLiteral("chair-decision-map.png"));
         const Run r = run({"--headless", "--left", kBumblebee + "chair01_left.jpg", "--right", kBumblebee + "chair01_right.jpg",
                            "--calibration", kBumblebee + "stereo.yaml", "--save-disparity", disparity,
-                           "--save-rectified", rectified, "--matcher", "bm"});
+                           "--save-decision-map", decisionMap, "--save-rectified", rectified, "--matcher", "bm"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o["width"].toInt(), 640);
@@ -307,14 +308,26 @@ private slots:
 
         QVERIFY(QFile::exists(rectified + "/000000_left.png"));
         QVERIFY(QFile::exists(rectified + "/000000_right.png"));
-        // The saved map reads back as the same statistics.
-        const Run again = run({"--headless", "--disparity", disparity, "--disparity-scale", "256"});
+        // The map the decisions used reads back as the same statistics (a given map is not filled
+        // again); the raw map holds only what the matcher matched.
+        const Run again = run({"--headless", "--disparity", decisionMap, "--disparity-scale", "256"});
         QCOMPARE(again.exitCode, 0);
-        const QJsonArray back = QJsonDocument::fromJson(again.out).object()["windows"].toArray();
+        const QJsonObject backObject = QJsonDocument::fromJson(again.out).object();
+        QCOMPARE(backObject["fill"].toObject()["mode"].toString(), QStringLiteral("off"));
+        const QJsonArray back = backObject["windows"].toArray();
+        const Run raw = run({"--headless", "--disparity", disparity, "--disparity-scale", "256"});
+        QCOMPARE(raw.exitCode, 0);
+        const QJsonArray rawBack = QJsonDocument::fromJson(raw.out).object()["windows"].toArray();
+        long long filled = 0;
         for (int k = 0; k < 3; ++k) {
-            QCOMPARE(back[k].toObject()["valid"].toInt(), windows[k].toObject()["valid"].toInt());
-            QVERIFY(std::abs(back[k].toObject()["mean"].toDouble() - windows[k].toObject()["mean"].toDouble()) < 0.01);
+            const QJsonObject w = windows[k].toObject();
+            QCOMPARE(back[k].toObject()["valid"].toInt(), w["valid"].toInt());
+            QVERIFY(std::abs(back[k].toObject()["mean"].toDouble() - w["mean"].toDouble()) < 0.01);
+            QCOMPARE(rawBack[k].toObject()["valid"].toInt(), w["valid"].toInt() - w["filled"].toInt());
+            QCOMPARE(rawBack[k].toObject()["known"].toDouble(), w["known"].toDouble());
+            filled += w["filled"].toInt();
         }
+        QVERIFY(filled > 0);
     }
 
     // SPEC 4a on the bundled sample (five raw Bumblebee2 scenes): the defaults never choose a

@@ -68,7 +68,8 @@ private slots:
                 QVERIFY2(decisions[method].toString() == "forward", line.constData());
             for (const QJsonValue &w : windows) {
                 QVERIFY2(w.toObject()["floor"].toInt() > 10000, line.constData());
-                QVERIFY2(w.toObject()["fraction"].toDouble() < 0.001, line.constData()); // a few stray matches at most
+                // A few stray matches at most, and the fill's spread of them along their rows.
+                QVERIFY2(w.toObject()["fraction"].toDouble() < 0.002, line.constData());
             }
         }
     }

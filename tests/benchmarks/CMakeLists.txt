@@ -23,3 +23,8 @@ target_link_libraries(bench_ground PRIVATE StereoAvoid::Sim StereoAvoid::Stereo 
 target_compile_definitions(bench_ground PRIVATE
     STEREOAVOID_TESTS_DATA="${STEREOAVOID_TESTS_DATA}"
     STEREOAVOID_SHARED_DATA="${STEREOAVOID_SHARED_DATA}")
+
+# Decisions on matched maps against ground truth, for each matcher and each fill of SPEC 4d.
+add_executable(bench_fidelity bench_fidelity.cpp)
+target_link_libraries(bench_fidelity PRIVATE StereoAvoid::Sim StereoAvoid::Stereo StereoAvoid::Io StereoAvoid::Warnings)
+target_compile_definitions(bench_fidelity PRIVATE STEREOAVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

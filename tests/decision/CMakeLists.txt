@@ -4,3 +4,4 @@ stereoavoid_add_test(tst_windowhistogram SOURCES tst_windowhistogram.cpp LIBRARI
 stereoavoid_add_test(tst_maphealth SOURCES tst_maphealth.cpp LIBRARIES StereoAvoid::Decision)
 stereoavoid_add_test(tst_suggestionstabilizer SOURCES tst_suggestionstabilizer.cpp LIBRARIES StereoAvoid::Decision)
 stereoavoid_add_test(tst_groundfit SOURCES tst_groundfit.cpp LIBRARIES StereoAvoid::Decision)
+stereoavoid_add_test(tst_decisionfill SOURCES tst_decisionfill.cpp LIBRARIES StereoAvoid::Decision)

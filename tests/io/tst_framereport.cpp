@@ -93,6 +93,7 @@ private slots:
         map.pixels.rowRange(0, 10).colRange(3, 4).setTo(std::numeric_limits<float>::quiet_NaN());
         FrameReport report;
         report.parameters.invalid = static_cast<InvalidPolicy>(policy);
+        report.parameters.fill.mode = FillMode::Off; // the policy's own count of the invalid column
         report.decision = evaluate(map, report.parameters);
         const QJsonObject center = toJson(report)["windows"].toArray()[1].toObject();
         QCOMPARE(center["above"].toInt(), above);

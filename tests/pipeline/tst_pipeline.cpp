@@ -670,7 +670,7 @@ private slots:
         QCOMPARE(m.latencyMs, 20.0);
         QCOMPARE(m.queuedMs + m.processingMs + m.deliveryMs, m.latencyMs);
         double stages = 0.0;
-        for (const char *stage : {"rectify", "match", "decide"}) {
+        for (const char *stage : {"rectify", "match", "fill", "decide"}) {
             QVERIFY2(timing(newest.frame.report, stage) >= 0.0, stage);
             stages += timing(newest.frame.report, stage);
         }
