@@ -533,9 +533,11 @@ void MainWindow::render()
     const QImage reference = toQImage(frame.view.empty() ? frame.reference : frame.view.image());
     m_views->setImageSize(reference.size());
     m_referenceView->setFrame(reference, report);
-    m_disparityView->setFrame(colorizer.colorize(frame.disparity), report);
+    // The tint and the histograms read what the counts read: the filled map.
+    const DisparityMap &decided = frame.decisionMap.empty() ? frame.disparity : frame.decisionMap;
+    m_disparityView->setFrame(colorizer.colorize(m_rawMapAction->isChecked() ? frame.disparity : decided), report);
     const DecisionMasks masks = m_tintAction->isChecked()
-        ? decisionMasks(frame.disparity, report.parameters.threshold, report.decision.ground.floor)
+        ? decisionMasks(decided, report.parameters.threshold, report.decision.ground.floor)
         : DecisionMasks{};
     m_disparityView->setAboveMask(masks.above);
     m_disparityView->setFloorMask(masks.floor);
@@ -552,7 +554,7 @@ void MainWindow::render()
     m_mapWarning->setText(warnings.join(QLatin1Char('\n')));
     m_mapWarning->setVisible(!warnings.isEmpty());
     m_parameters->setFrameHeight(report.decision.stats.height);
-    m_histogram->setHistograms(computeWindowHistograms(frame.disparity, report.decision.stats, report.parameters.maxDisparity),
+    m_histogram->setHistograms(computeWindowHistograms(decided, report.decision.stats, report.parameters.maxDisparity),
                                report.parameters.maxDisparity, report.parameters.threshold);
     if (!result.decisionOnly)
         m_timeline->addSample(frame.captureTimestampUs / 1000, report.decision.decisions);
@@ -599,6 +601,7 @@ void MainWindow::updateTeleopView(const PipelineResult &result, const QImage &re
 {
     const FrameResult &frame = result.frame;
     m_teleopView->setFrame(reference, frame.report);
+    // A distance is what the matcher measured, never a filled hole's borrowed value.
     const auto nearest = nearestObstacleDisparity(frame.disparity, frame.report.decision.stats, CenterWindow,
                                                   frame.report.decision.ground.floor);
     std::optional<double> metres;

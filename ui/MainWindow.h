@@ -162,6 +162,7 @@ private:
     TeleopView *m_teleopView = nullptr;
     std::unique_ptr<StatusReadouts> m_readouts;
     QAction *m_tintAction = nullptr;
+    QAction *m_rawMapAction = nullptr;
     QAction *m_stackAction = nullptr;
     QAction *m_stopAction = nullptr;
     QAction *m_releaseAction = nullptr;

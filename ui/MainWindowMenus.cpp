@@ -42,6 +42,11 @@ void MainWindow::buildMenusAndShortcuts()
     m_tintAction->setCheckable(true);
     m_tintAction->setChecked(true);
     connect(m_tintAction, &QAction::toggled, this, [this] { m_latest = m_latest ? m_latest : m_shown; render(); });
+    // The view shows the map the decisions used; the matcher's own, holes and all, on request.
+    m_rawMapAction = view->addAction(tr("Show the &raw map (before the fill)"));
+    m_rawMapAction->setCheckable(true);
+    m_rawMapAction->setObjectName(QStringLiteral("rawMapAction"));
+    connect(m_rawMapAction, &QAction::toggled, this, [this] { m_latest = m_latest ? m_latest : m_shown; render(); });
     QAction *fullScreen = view->addAction(tr("&Full screen"));
     fullScreen->setShortcut(Qt::Key_F11);
     connect(fullScreen, &QAction::triggered, this, [this] { setWindowState(windowState() ^ Qt::WindowFullScreen); });

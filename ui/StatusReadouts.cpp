@@ -98,7 +98,11 @@ void StatusReadouts::showCursor(const std::optional<PipelineResult> &shown, QPoi
     }
     const float d = map.pixels(pixel.y(), pixel.x());
     QString text = tr("x %1 y %2 | ").arg(pixel.x()).arg(pixel.y());
-    if (std::isnan(d)) {
+    const DisparityMap &used = shown->frame.decisionMap;
+    const bool filled = std::isnan(d) && used.pixels.size == map.pixels.size && !std::isnan(used.pixels(pixel.y(), pixel.x()));
+    if (filled) {
+        text += tr("no match; filled with d %1 px for the decision").arg(double(used.pixels(pixel.y(), pixel.x())), 0, 'f', 2);
+    } else if (std::isnan(d)) {
         text += pixel.x() < map.blindColumns ? tr("blind column: nothing searched") : tr("no match");
     } else {
         text += tr("d %1 px").arg(double(d), 0, 'f', 2);

@@ -145,6 +145,37 @@ private slots:
         pipeline.stop();
     }
 
+    // The disparity view shows the map the decisions used; the raw map, with its holes, on request.
+    void theViewShowsTheFilledMapOrTheRaw()
+    {
+        Pipeline pipeline;
+        MainWindow window(pipeline, Settings{});
+        window.show();
+        SourceChoice sample;
+        sample.spec = QStringLiteral("sample");
+        sample.framesPerSecond = 0.0;
+        QVERIFY(window.openSource(sample));
+        QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
+        pipeline.pause();
+        QTest::qWait(300);
+        auto *view = window.findChild<WindowOverlayView *>(QStringLiteral("disparityView"));
+        auto *raw = window.findChild<QAction *>(QStringLiteral("rawMapAction"));
+        QVERIFY(view && raw);
+        QVERIFY(!raw->isChecked());
+        const QImage filled = view->grab().toImage();
+        raw->trigger();
+        const QImage unfilled = view->grab().toImage();
+        QCOMPARE(filled.size(), unfilled.size());
+        int differing = 0;
+        for (int y = 0; y < filled.height(); y += 2)
+            for (int x = 0; x < filled.width(); x += 2)
+                differing += filled.pixel(x, y) != unfilled.pixel(x, y);
+        QVERIFY2(differing > 100, qPrintable(QString::number(differing)));
+        raw->trigger();
+        QCOMPARE(view->grab().toImage(), filled);
+        pipeline.stop();
+    }
+
     void aSourceThatCannotOpenIsReportedAndTheOldOneStays()
     {
         Pipeline pipeline;
