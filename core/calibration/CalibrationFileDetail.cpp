@@ -162,8 +162,7 @@ bool topLevelIsList(const std::string &text)
                 || (content == at && text.compare(at, 3, "---") == 0
                     && text.find_first_not_of(" \t\r", at + 3) >= end);
             if (!skipped)
-                return c == '-' && (content + 1 >= end || text[content + 1] == ' ' || text[content + 1] == '\t'
-                                    || text[content + 1] == '\r');
+                return c == '-'; // "- x", and "--x", which the parser reads as lists in lists
         }
         at = end + 1;
     }
@@ -194,8 +193,8 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
                               + " is too large for a whole number (32 bits at most)");
 
     // A calibration is a map of fields. A list at the top is refused here: OpenCV 4.6's YAML
-    // parser never returns on some of them (an indented list, then a word at column 0, then
-    // another item), which would freeze the program on a broken file.
+    // parser never returns on some of them (an indented list, a word at column 0, another item;
+    // or "------871" then "z: -0.91"), which would freeze the program on a broken file.
     if (text[first] != '<' && text[first] != '{' && topLevelIsList(text))
         return fail(file, "is a list at its top level, not a map of calibration fields");
 

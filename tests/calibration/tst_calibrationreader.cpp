@@ -471,6 +471,9 @@ private slots:
         QTest::newRow("a list after a document start")
             << "list2.yaml" << QByteArray("%YAML:1.0\n---\n- 1\n- 2\n") << "" << none
             << QStringList{"list2.yaml", "is a list at its top level"};
+        QTest::newRow("dashes and a number at the top, then a negative number")
+            << "dashes.yaml" << QByteArray("------------871\n  z: -0.91\n\n") << "" << none
+            << QStringList{"dashes.yaml", "is a list at its top level"};
         QTest::newRow("not YAML at all") << "garbage.yml" << QByteArray("{{{ ::: [") << "" << none
                                          << QStringList{"garbage.yml", "cannot be parsed"};
         QTest::newRow("binary data (a JPEG header)")
