@@ -169,6 +169,60 @@ bool topLevelIsList(const std::string &text)
     return false;
 }
 
+// The first line (1-based) whose indentation block YAML cannot have: deeper than the line before
+// when that line opens no block (a key with nothing after its colon but a tag, or a list item),
+// or back to a column that no enclosing block starts at. Lines inside [ ] or { } are not looked at.
+std::optional<int> misindentedLine(const std::string &text)
+{
+    std::vector<int> levels;
+    bool opens = false;
+    int depth = 0, number = 0;
+    for (std::size_t at = 0; at < text.size(); at = std::min(text.find('\n', at), text.size()) + 1) {
+        ++number;
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        std::string_view line(text.data() + at, end - at);
+        if (const std::size_t hash = line.find(" #"); hash != std::string_view::npos)
+            line = line.substr(0, hash);
+        const std::size_t first = line.find_first_not_of(' ');
+        const std::size_t last = line.find_last_not_of(" \t\r");
+        if (first == std::string_view::npos || last == std::string_view::npos || line[first] == '#'
+            || line[first] == '%' || (first == 0 && line.substr(0, 3) == "---")) {
+            continue;
+        }
+        const bool inside = depth > 0;
+        char quote = 0;
+        for (const char c : line) {
+            if (quote != 0)
+                quote = c == quote ? 0 : quote;
+            else if (c == '"' || c == '\'')
+                quote = c;
+            else if (c == '[' || c == '{')
+                ++depth;
+            else if ((c == ']' || c == '}') && depth > 0)
+                --depth;
+        }
+        if (inside)
+            continue;
+        const int indent = static_cast<int>(first);
+        if (levels.empty() || indent > levels.back()) {
+            if (!levels.empty() && !opens)
+                return number;
+            levels.push_back(indent);
+        } else {
+            while (!levels.empty() && levels.back() > indent)
+                levels.pop_back();
+            if (levels.empty() || levels.back() != indent)
+                return number;
+        }
+        const std::string_view content = line.substr(first, last + 1 - first);
+        const std::size_t colon = content.rfind(':');
+        opens = content.front() == '-' || content.back() == ':'
+            || (colon != std::string_view::npos && content.find_first_not_of(' ', colon + 1) != std::string_view::npos
+                && content[content.find_first_not_of(' ', colon + 1)] == '!');
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 Expected<cv::FileStorage> openStorage(const std::string &file)
@@ -203,6 +257,9 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
     int addedLines = 0;
     if (!startsWith(text, first, "%YAML") && text[first] != '<' && text[first] != '{') {
         text = indentSequences(text);
+        // OpenCV 4.6's YAML parser never returns on some of these (found by fuzzing).
+        if (const std::optional<int> line = misindentedLine(text))
+            return fail(file, "line " + std::to_string(*line) + ": indented as no YAML block can be");
         const std::size_t content = text.find_first_not_of(" \t\r\n");
         bool documentStart = false;
         for (std::size_t at = content; at != std::string::npos && at < text.size();) {

@@ -474,6 +474,12 @@ private slots:
         QTest::newRow("dashes and a number at the top, then a negative number")
             << "dashes.yaml" << QByteArray("------------871\n  z: -0.91\n\n") << "" << none
             << QStringList{"dashes.yaml", "is a list at its top level"};
+        QTest::newRow("a list item back to a column no block starts at")
+            << "indent.yaml" << QByteArray("  radial:\n    - 0.1\n - 0.2\n") << "" << none
+            << QStringList{"indent.yaml", "line 3: indented as no YAML block can be"};
+        QTest::newRow("deeper after a line that opens no block")
+            << "deeper.yaml" << QByteArray("model: pinhole\n  fx: 500\n") << "" << none
+            << QStringList{"deeper.yaml", "line 2: indented as no YAML block can be"};
         QTest::newRow("not YAML at all") << "garbage.yml" << QByteArray("{{{ ::: [") << "" << none
                                          << QStringList{"garbage.yml", "cannot be parsed"};
         QTest::newRow("binary data (a JPEG header)")
