@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include <QUtf8StringView>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -171,8 +173,9 @@ bool topLevelIsList(const std::string &text)
 
 // The first line (1-based) whose indentation block YAML cannot have: deeper than the line before
 // when that line opens no block (a key with nothing after its colon but a tag, or a list item),
-// or back to a column that no enclosing block starts at. Lines inside [ ] or { } are not looked at.
-std::optional<int> misindentedLine(const std::string &text)
+// or back to a column that no enclosing block starts at; or a [ or { never closed. Lines inside
+// [ ] or { } are not looked at otherwise.
+std::optional<std::string> misindentedLine(const std::string &text)
 {
     std::vector<int> levels;
     bool opens = false;
@@ -203,16 +206,17 @@ std::optional<int> misindentedLine(const std::string &text)
         }
         if (inside)
             continue;
+
         const int indent = static_cast<int>(first);
         if (levels.empty() || indent > levels.back()) {
             if (!levels.empty() && !opens)
-                return number;
+                return "line " + std::to_string(number) + ": indented as no YAML block can be";
             levels.push_back(indent);
         } else {
             while (!levels.empty() && levels.back() > indent)
                 levels.pop_back();
             if (levels.empty() || levels.back() != indent)
-                return number;
+                return "line " + std::to_string(number) + ": indented as no YAML block can be";
         }
         const std::string_view content = line.substr(first, last + 1 - first);
         const std::size_t colon = content.rfind(':');
@@ -220,6 +224,8 @@ std::optional<int> misindentedLine(const std::string &text)
             || (colon != std::string_view::npos && content.find_first_not_of(' ', colon + 1) != std::string_view::npos
                 && content[content.find_first_not_of(' ', colon + 1)] == '!');
     }
+    if (depth > 0)
+        return "line " + std::to_string(number) + ": a [ or { is never closed";
     return std::nullopt;
 }
 
@@ -249,6 +255,8 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
     // A calibration is a map of fields. A list at the top is refused here: OpenCV 4.6's YAML
     // parser never returns on some of them (an indented list, a word at column 0, another item;
     // or "------871" then "z: -0.91"), which would freeze the program on a broken file.
+    if (!QUtf8StringView(text).isValidUtf8())
+        return fail(file, "is not a text file (it holds bytes that are not UTF-8)");
     if (text[first] != '<' && text[first] != '{' && topLevelIsList(text))
         return fail(file, "is a list at its top level, not a map of calibration fields");
 
@@ -258,8 +266,8 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
     if (!startsWith(text, first, "%YAML") && text[first] != '<' && text[first] != '{') {
         text = indentSequences(text);
         // OpenCV 4.6's YAML parser never returns on some of these (found by fuzzing).
-        if (const std::optional<int> line = misindentedLine(text))
-            return fail(file, "line " + std::to_string(*line) + ": indented as no YAML block can be");
+        if (const std::optional<std::string> problem = misindentedLine(text))
+            return fail(file, *problem);
         const std::size_t content = text.find_first_not_of(" \t\r\n");
         bool documentStart = false;
         for (std::size_t at = content; at != std::string::npos && at < text.size();) {

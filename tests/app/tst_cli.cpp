@@ -752,7 +752,7 @@ private slots:
             << kBumblebee + "notes.txt: cannot be parsed as YAML or XML (line 3";
         QTest::newRow("a replay with a broken calibration")
             << QStringList{"--source", "replay:" + brokenCalibration} << 3
-            << brokenCalibration + "/calibration.yaml: cannot be parsed as YAML or XML";
+            << brokenCalibration + "/calibration.yaml: line 1: a [ or { is never closed";
         QTest::newRow("a replay of a file outside it")
             << QStringList{"--source", "replay:" + outsideOnly} << 3
             << outsideOnly + R"(/frames.jsonl:1: "left" names ../outside-left.jpg, outside the recording)";

@@ -480,11 +480,14 @@ private slots:
         QTest::newRow("deeper after a line that opens no block")
             << "deeper.yaml" << QByteArray("model: pinhole\n  fx: 500\n") << "" << none
             << QStringList{"deeper.yaml", "line 2: indented as no YAML block can be"};
+        QTest::newRow("a bracket never closed")
+            << "open.yaml" << QByteArray("M1: [ 1, 2,\n  3\nD1: 4\n") << "" << none
+            << QStringList{"open.yaml", "line 3: a [ or { is never closed"};
         QTest::newRow("not YAML at all") << "garbage.yml" << QByteArray("{{{ ::: [") << "" << none
                                          << QStringList{"garbage.yml", "cannot be parsed"};
         QTest::newRow("binary data (a JPEG header)")
             << "photo.yml" << QByteArray("\xFF\xD8\xFF\xE0\x00\x10JFIF\x00\x01", 12) << "" << none
-            << QStringList{"photo.yml", "cannot be parsed"};
+            << QStringList{"photo.yml", "is not a text file (it holds bytes that are not UTF-8)"};
         QTest::newRow("M1 is 3x4")
             << "calibration.yml"
             << kYamlHeader + "image_width: 640\nimage_height: 480\n"

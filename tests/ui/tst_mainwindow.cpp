@@ -222,7 +222,7 @@ private slots:
         replay.spec = QStringLiteral("replay:") + recording.path();
         QVERIFY(!window.openSource(replay));
         const QString expected = recording.path()
-            + QStringLiteral("/calibration.yaml: cannot be parsed as YAML or XML (line 1: Missing , between the elements)");
+            + QStringLiteral("/calibration.yaml: line 1: a [ or { is never closed");
         QCOMPARE(QString::fromStdString(window.lastOpenFailure().message), expected);
         QVERIFY(window.lastOpenFailure().kind == SourceError::Kind::Unavailable);
         auto *state = window.sourcePanel()->findChild<QLabel *>(QStringLiteral("sourceState"));
