@@ -81,6 +81,19 @@ class TestCli : public QObject
 
     QTemporaryDir m_dir;
 
+private:
+    // The window, offscreen, with its own settings folder; its stderr gathers into err.
+    void startWindow(QProcess &window, const QTemporaryDir &config, QByteArray &err, const QStringList &arguments)
+    {
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
+        window.setProcessEnvironment(environment);
+        connect(&window, &QProcess::readyReadStandardError, this,
+                [w = &window, e = &err] { *e += w->readAllStandardError(); });
+        window.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
+    }
+
 private slots:
     // Ground handling that cannot work is refused, naming what is missing (SPEC 4b).
     void groundNeedsAMountAndACalibration_data()
@@ -813,13 +826,8 @@ private slots:
 
         QTemporaryDir config;
         QProcess window;
-        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
-        window.setProcessEnvironment(environment);
         QByteArray err;
-        connect(&window, &QProcess::readyReadStandardError, this, [&] { err += window.readAllStandardError(); });
-        window.start(QStringLiteral(STEREOAVOID_EXECUTABLE), replay);
+        startWindow(window, config, err, replay);
         QTRY_VERIFY_WITH_TIMEOUT(ourLines(err).contains(line), 20000);
         QCOMPARE(window.state(), QProcess::Running);
         window.kill();
@@ -845,13 +853,8 @@ private slots:
 
         QTemporaryDir config;
         QProcess window;
-        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-        environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
-        window.setProcessEnvironment(environment);
         QByteArray err;
-        connect(&window, &QProcess::readyReadStandardError, this, [&] { err += window.readAllStandardError(); });
-        window.start(QStringLiteral(STEREOAVOID_EXECUTABLE), arguments);
+        startWindow(window, config, err, arguments);
         QTRY_VERIFY_WITH_TIMEOUT(!ourLines(err).isEmpty(), 20000);
         QCOMPARE(window.state(), QProcess::Running);
         window.kill();
