@@ -1,6 +1,8 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace stereoavoid {
 
@@ -15,6 +17,19 @@ inline double niceStep(double raw)
             return m * magnitude;
     }
     return 10.0 * magnitude;
+}
+
+// Ticks for an axis that counts frames up to `most`: whole numbers from 0, about four steps, the
+// last at or above `most` (the axis's top).
+inline std::vector<long long> frameCountTicks(long long most)
+{
+    const long long step = std::max(1LL, static_cast<long long>(std::ceil(niceStep(double(std::max(1LL, most)) / 4.0))));
+    std::vector<long long> ticks{0};
+    while (ticks.back() < most)
+        ticks.push_back(ticks.back() + step);
+    if (ticks.size() == 1)
+        ticks.push_back(step);
+    return ticks;
 }
 
 } // namespace stereoavoid

@@ -4,17 +4,35 @@
 
 namespace stereoavoid {
 
+namespace {
+
+// Okabe & Ito, "Color Universal Design" (2002). Left and right sit on the blue-yellow axis, which
+// red-green deficiencies keep; forward's bluish green and stop's vermillion differ in lightness too.
+const QColor kForward(0, 158, 115);      // bluish green
+const QColor kLeft(0, 114, 178);         // blue
+const QColor kRight(240, 228, 66);       // yellow
+const QColor kRotate(204, 121, 167);     // reddish purple
+const QColor kStop(213, 94, 0);          // vermillion
+const QColor kUnknown(170, 170, 170);    // grey, always with a hatch or dashes: darker than a known
+                                         // window's white outline on any image
+
+} // namespace
+
 QColor directionColor(Direction direction)
 {
     switch (direction) {
-    case Direction::Forward: return QColor(46, 180, 90);
-    case Direction::Left:
-    case Direction::Right: return QColor(240, 170, 30);
-    case Direction::Rotate: return QColor(220, 50, 50);
-    case Direction::Stop: return QColor(150, 40, 170);
+    case Direction::Forward: return kForward;
+    case Direction::Left: return kLeft;
+    case Direction::Right: return kRight;
+    case Direction::Rotate: return kRotate;
+    case Direction::Stop: return kStop;
     }
-    return Qt::gray;
+    return kUnknown;
 }
+
+QColor unknownColor() { return kUnknown; }
+
+QColor alarmColor() { return kStop; }
 
 QString directionSymbol(Direction direction)
 {

@@ -26,7 +26,7 @@ FractionBar::FractionBar(QWidget *parent)
 // The same green and red as the forward and turn-around suggestions, so the bar and the
 // arrows speak one language.
 QColor FractionBar::goColor() { return directionColor(Direction::Forward); }
-QColor FractionBar::blockedColor() { return directionColor(Direction::Rotate); }
+QColor FractionBar::blockedColor() { return alarmColor(); }
 
 void FractionBar::setValues(double fraction, double rate)
 {

@@ -88,7 +88,7 @@ void paintStopSymbol(QPainter &painter, const QRectF &box)
     painter.restore();
 }
 
-QColor stopSignColor() { return QColor(200, 20, 20); }
+QColor stopSignColor() { return directionColor(Direction::Stop); }
 
 QString decidedStopReason() { return QObject::tr("nothing is known in any window"); }
 

@@ -1,11 +1,13 @@
 #include "ui/SweepPlot.h"
 
+#include "ui/AxisTicks.h"
 #include "ui/DirectionStyle.h"
 
 #include <QPainter>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace stereoavoid {
 
@@ -32,16 +34,17 @@ QImage renderSweepPlot(const std::vector<SweepCount> &counts, const QString &tit
     long long most = 1;
     for (const SweepCount &c : counts)
         most = std::max(most, c.total());
+    // Frames are counted in whole numbers: the axis's top is its last whole tick.
+    const std::vector<long long> ticks = frameCountTicks(most);
+    most = ticks.back();
 
     // Axes and the frame count grid.
-    p.setPen(QColor(200, 200, 200));
-    for (int i = 0; i <= 4; ++i) {
-        const int y = plot.bottom() - plot.height() * i / 4;
+    for (long long tick : ticks) {
+        const int y = plot.bottom() - int(std::lround(double(plot.height()) * double(tick) / double(most)));
+        p.setPen(QColor(200, 200, 200));
         p.drawLine(plot.left(), y, plot.right(), y);
         p.setPen(Qt::black);
-        p.drawText(QRect(0, y - 10, plot.left() - 8, 20), Qt::AlignRight | Qt::AlignVCenter,
-                   QString::number(double(most) * i / 4.0, 'g', 4));
-        p.setPen(QColor(200, 200, 200));
+        p.drawText(QRect(0, y - 10, plot.left() - 8, 20), Qt::AlignRight | Qt::AlignVCenter, QString::number(tick));
     }
     p.setPen(Qt::black);
     p.drawLine(plot.bottomLeft(), plot.bottomRight());
@@ -62,7 +65,18 @@ QImage renderSweepPlot(const std::vector<SweepCount> &counts, const QString &tit
         double y = plot.bottom();
         for (Direction d : order) {
             const double h = double(plot.height()) * double(counts[i].counts[static_cast<std::size_t>(d)]) / double(most);
-            p.fillRect(QRectF(x, y - h, barWidth, h), directionColor(d).lighter(d == Direction::Right ? 130 : 100));
+            if (h > 0.0) {
+                const QRectF segment(x, y - h, barWidth, h);
+                p.fillRect(segment, directionColor(d));
+                p.setPen(QPen(QColor(60, 60, 60), 1.0));
+                p.drawRect(segment);
+                // The symbol too where it fits: the meaning without the colour.
+                if (h >= fm.height() && barWidth >= fm.horizontalAdvance(directionSymbol(d)) + 4) {
+                    p.setPen(directionColor(d).lightness() < 110 ? Qt::white : QColor(20, 20, 20));
+                    p.drawText(segment, Qt::AlignCenter, directionSymbol(d));
+                }
+                p.setPen(Qt::black);
+            }
             y -= h;
         }
         // The setting under its bar, turned when they are many.
@@ -77,8 +91,13 @@ QImage renderSweepPlot(const std::vector<SweepCount> &counts, const QString &tit
     // Legend.
     int ly = plot.top();
     for (Direction d : order) {
-        p.fillRect(QRect(plot.right() + 20, ly, 18, 18), directionColor(d).lighter(d == Direction::Right ? 130 : 100));
-        p.drawText(QRect(plot.right() + 46, ly, 140, 18), Qt::AlignLeft | Qt::AlignVCenter, directionLabel(d).toLower());
+        const QRect swatch(plot.right() + 20, ly, 18, 18);
+        p.fillRect(swatch, directionColor(d));
+        p.setPen(QPen(QColor(60, 60, 60), 1.0));
+        p.drawRect(swatch);
+        p.setPen(Qt::black);
+        p.drawText(QRect(plot.right() + 46, ly, 140, 18), Qt::AlignLeft | Qt::AlignVCenter,
+                   directionSymbol(d) + QLatin1Char(' ') + directionLabel(d).toLower());
         ly += 26;
     }
     return image;

@@ -20,7 +20,6 @@ namespace {
 
 const QColor kBackground(12, 12, 12);
 const QColor kDim(150, 150, 150);
-const QColor kAlarm(230, 60, 40);
 
 QFont sizedFont(const QFont &base, double pixels, bool bold)
 {
@@ -224,7 +223,7 @@ void TeleopView::paintEvent(QPaintEvent *)
                 continue;
             }
             const bool centre = k == CenterWindow;
-            const QColor colour = centre ? (obstacleAhead() ? kAlarm : QColor(90, 200, 120)) : QColor(255, 255, 255, 110);
+            const QColor colour = centre ? (obstacleAhead() ? alarmColor() : directionColor(Direction::Forward)) : QColor(255, 255, 255, 110);
             painter.setPen(QPen(colour, centre ? 3.0 : 1.5));
             painter.setBrush(Qt::NoBrush);
             painter.drawRect(box.adjusted(1.5, 1.5, -1.5, -1.5));
@@ -240,7 +239,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     while (distanceFont.pixelSize() > 10 && QFontMetricsF(distanceFont).horizontalAdvance(distance) > distanceBox.width() - 16)
         distanceFont.setPixelSize(distanceFont.pixelSize() * 9 / 10);
     painter.setFont(distanceFont);
-    painter.setPen(obstacleAhead() ? kAlarm : QColor(235, 235, 235));
+    painter.setPen(obstacleAhead() ? alarmColor() : QColor(235, 235, 235));
     painter.drawText(distanceBox, Qt::AlignCenter, distance);
 
     // The suggestion: the symbol, its words, then what a hold keeps back and the details.
@@ -254,7 +253,7 @@ void TeleopView::paintEvent(QPaintEvent *)
     QColor colour = kDim;
     if (shown == Direction::Stop) {
         paintStopSymbol(painter, symbolBox); // the one stop sign, whoever stops
-        colour = kAlarm;
+        colour = alarmColor();
     } else if (shown) {
         colour = directionColor(*shown);
         paintDirectionSymbol(painter, symbolBox, *shown, colour);

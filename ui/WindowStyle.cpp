@@ -1,5 +1,7 @@
 #include "ui/WindowStyle.h"
 
+#include "ui/DirectionStyle.h"
+
 #include <QPainter>
 
 #include <algorithm>
@@ -7,7 +9,7 @@
 
 namespace stereoavoid {
 
-QColor unknownWindowColor() { return QColor(170, 170, 170); }
+QColor unknownWindowColor() { return unknownColor(); }
 
 void paintUnknownWindow(QPainter &painter, const QRectF &area, const QRectF &outline)
 {

@@ -1,6 +1,7 @@
 stereoavoid_add_test(tst_windowoverlayview SOURCES tst_windowoverlayview.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_insightwidgets SOURCES tst_insightwidgets.cpp LIBRARIES StereoAvoid::Ui)
+stereoavoid_add_test(tst_directionstyle SOURCES tst_directionstyle.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_parameterpanel SOURCES tst_parameterpanel.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_calibrationwizard SOURCES tst_calibrationwizard.cpp LIBRARIES StereoAvoid::Ui)
 stereoavoid_add_test(tst_teleop SOURCES tst_teleop.cpp LIBRARIES StereoAvoid::Ui)

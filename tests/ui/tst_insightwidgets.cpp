@@ -591,7 +591,31 @@ private slots:
             }
         }
         QVERIFY2(inBars > 1000, qPrintable(QString::number(inBars)));     // the second bar's top
-        QVERIFY2(inLegend >= 18 * 18 - 40, qPrintable(QString::number(inLegend))); // its swatch
+        QVERIFY2(inLegend >= 16 * 16, qPrintable(QString::number(inLegend))); // its swatch, inside its outline
+    }
+
+    // Every direction in its own colour from the one table, in the bars and in the legend;
+    // left and right were once one orange.
+    void sweepPlotShowsEveryDirectionInItsColour()
+    {
+        std::vector<SweepCount> counts(3);
+        counts[0] = {"T=60", {3, 2, 2, 0, 0}};
+        counts[1] = {"T=90", {1, 3, 2, 1, 0}};
+        counts[2] = {"T=120", {0, 1, 1, 3, 2}};
+        const QSize size(1000, 560);
+        const QImage plot = renderSweepPlot(counts, QStringLiteral("directions"), size);
+        for (Direction d : {Direction::Forward, Direction::Left, Direction::Right, Direction::Rotate, Direction::Stop}) {
+            int inBars = 0, inLegend = 0;
+            for (int y = 0; y < size.height(); ++y) {
+                for (int x = 0; x < size.width(); ++x) {
+                    if (plot.pixelColor(x, y) == directionColor(d))
+                        (x > size.width() - 170 ? inLegend : inBars) += 1;
+                }
+            }
+            QVERIFY2(inBars > 500, qPrintable(directionLabel(d) + QStringLiteral(": %1").arg(inBars)));
+            QVERIFY2(inLegend >= 16 * 16, qPrintable(directionLabel(d) + QStringLiteral(": %1").arg(inLegend)));
+        }
+        QVERIFY(directionColor(Direction::Left) != directionColor(Direction::Right));
     }
 };
 

@@ -6,6 +6,7 @@
 // the operator's STOP latched by Escape in the view and repeated, the nearest obstacle in metres.
 #include "core/decision/NearestObstacle.h"
 #include "core/pipeline/Pipeline.h"
+#include "ui/DirectionStyle.h"
 #include "ui/MainWindow.h"
 #include "ui/StopButton.h"
 #include "ui/SuggestionWidget.h"
@@ -28,6 +29,14 @@
 using namespace stereoavoid;
 
 namespace {
+
+// A pixel of the stop sign: stop's colour of the direction palette.
+bool isStopSign(const QColor &c)
+{
+    const QColor stop = directionColor(Direction::Stop);
+    return std::abs(c.red() - stop.red()) <= 12 && std::abs(c.green() - stop.green()) <= 12
+           && std::abs(c.blue() - stop.blue()) <= 12;
+}
 
 template <typename T>
 T *child(const QObject &parent, const char *name)
@@ -205,10 +214,10 @@ private slots:
         widget.setTeleopState(state);
         QVERIFY(widget.isStopped());
         QCOMPARE(widget.caption(), QStringLiteral("STOP: no fresh result for 612 ms"));
-        // The stop sign is painted: red in the middle of the symbol.
+        // The stop sign is painted: stop's colour in the middle of the symbol.
         const QImage shot = widget.grab().toImage();
         const QColor middle = shot.pixelColor(shot.width() / 2 - 40, shot.height() / 3);
-        QVERIFY2(middle.red() > 150 && middle.green() < 80, qPrintable(middle.name()));
+        QVERIFY2(isStopSign(middle), qPrintable(middle.name()));
     }
 
     void theOperatorsStopShowsAsStop()
@@ -231,7 +240,7 @@ private slots:
         QCOMPARE(widget.caption(), QStringLiteral("STOP: operator STOP"));
         const QImage shot = widget.grab().toImage();
         const QColor middle = shot.pixelColor(shot.width() / 2 - 40, shot.height() / 3);
-        QVERIFY2(middle.red() > 150 && middle.green() < 80, qPrintable(middle.name()));
+        QVERIFY2(isStopSign(middle), qPrintable(middle.name()));
 
         // With the watchdog stopped as well, the operator's reason is the one shown.
         state.stopped = true;
@@ -277,7 +286,7 @@ private slots:
         QCOMPARE(stops.count(), 2);
         const QImage shot = view.grab().toImage();
         const QColor sign = shot.pixelColor(900 - 135, 560 / 3 - 80);
-        QVERIFY2(sign.red() > 150 && sign.green() < 80, qPrintable(sign.name()));
+        QVERIFY2(isStopSign(sign), qPrintable(sign.name()));
 
         // Leave, and Ctrl+T, close it.
         QVERIFY(view.leaveButton()->isVisible());
@@ -300,7 +309,7 @@ private slots:
         const auto signIsUp = [&] {
             const QImage shot = widget.grab().toImage();
             const QColor middle = shot.pixelColor(shot.width() / 2 - 40, shot.height() / 3);
-            return middle.red() > 150 && middle.green() < 80;
+            return isStopSign(middle);
         };
         widget.setDecisions(Decisions{Direction::Left, Direction::Left, Direction::Left}, DecisionMethod::Multi);
         QVERIFY(!widget.showsStopSign());
@@ -365,7 +374,7 @@ private slots:
         QVERIFY2(litInLeftWindow() > 100, qPrintable(QString::number(litInLeftWindow()))); // hatched
         const QImage shot = view.grab().toImage();
         const QColor sign = shot.pixelColor(900 - 135, 560 / 3 - 80); // where the watchdog's sign is
-        QVERIFY2(sign.red() > 150 && sign.green() < 80, qPrintable(sign.name()));
+        QVERIFY2(isStopSign(sign), qPrintable(sign.name()));
 
         // The watchdog's reason replaces it.
         TeleopState watchdog;
@@ -405,7 +414,7 @@ private slots:
         QCOMPARE(shot.size(), QSize(900, 560));
         // Wide: the suggestion column on the right holds the red stop sign.
         const QColor sign = shot.pixelColor(900 - 135, 560 / 3 - 80); // above the word
-        QVERIFY2(sign.red() > 150 && sign.green() < 80, qPrintable(sign.name()));
+        QVERIFY2(isStopSign(sign), qPrintable(sign.name()));
 
         view.clear(QStringLiteral("waiting for the first frame"));
         QVERIFY(view.distanceText().isEmpty());
