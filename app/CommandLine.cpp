@@ -8,6 +8,7 @@
 #include "core/settings/TriclopsProfile.h"
 
 #include <QCommandLineOption>
+#include <QRegularExpression>
 
 #include <algorithm>
 #include <cctype>
@@ -45,6 +46,12 @@ constexpr OptionRow kOptions[] = {
     {"screenshot", "DIR",
      "Run the operator window and save one PNG of it per processed frame into DIR, then exit; with -platform "
      "offscreen it needs no display."},
+    {"window-size", "WxH",
+     "Size of the operator window in pixels, as 1280x800 (from 320x240 to 7680x4320). Default: 1280x800 with "
+     "--screenshot, else the last session's size."},
+    {"screenshot-view", "main|teleop",
+     "With --screenshot: which window each picture shows, the operator window (main, the default) or the "
+     "teleoperation view (teleop), at --window-size."},
     {"disparity", "FILE",
      "Decide on a given disparity map (8- or 16-bit PNG/PGM, float PFM) instead of capturing."},
     {"source", "SPEC",
@@ -386,6 +393,26 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
     if (screenshot && o.disparityFile)
         return usage(
             QStringLiteral("--screenshot runs the operator window on stereo pairs; --disparity needs --headless"));
+    if (given("window-size")) {
+        const auto size = QRegularExpression(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$")).match(text("window-size"));
+        const int width = size.hasMatch() ? size.captured(1).toInt() : 0;
+        const int height = size.hasMatch() ? size.captured(2).toInt() : 0;
+        if (width < 320 || width > 7680 || height < 240 || height > 4320)
+            return usage(QStringLiteral("--window-size: '%1' is not WxH from 320x240 to 7680x4320")
+                             .arg(text("window-size")));
+        if (headless || !o.sweeps.empty() || given("evaluate") || given("calibrate"))
+            return usage(QStringLiteral("--window-size sizes the operator window; this run has none"));
+        o.windowSize = QSize(width, height);
+    }
+    if (given("screenshot-view")) {
+        const QString view = text("screenshot-view");
+        if (view != QLatin1String("main") && view != QLatin1String("teleop"))
+            return usage(QStringLiteral("--screenshot-view: '%1' is not one of main or teleop").arg(view));
+        if (!screenshot)
+            return usage(QStringLiteral("--screenshot-view chooses what --screenshot pictures; give --screenshot DIR"));
+        o.screenshotView = view == QLatin1String("teleop") ? RunOptions::ScreenshotView::Teleop
+                                                           : RunOptions::ScreenshotView::Main;
+    }
     long long holdFrames = 0, holdMs = 0, staleMs = kDefaultStaleMs;
     if (!wholeNumber("hold-frames", 1000, holdFrames) || !wholeNumber("hold-ms", 60000, holdMs)
         || !number("stale-ms", staleMs, static_cast<long long>(kMinStaleMs), static_cast<long long>(kMaxStaleMs), "out of range",

@@ -6,6 +6,7 @@
 #include "core/teleop/SuggestionLink.h"
 
 #include <QCommandLineParser>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 
@@ -34,6 +35,9 @@ struct RunOptions {
     bool swapLeftRight = false;
     std::optional<double> thresholdMetres; // --threshold given as "0.5m"
     QString screenshotDir;  // --screenshot DIR
+    std::optional<QSize> windowSize; // --window-size WxH
+    enum class ScreenshotView { Main, Teleop };
+    ScreenshotView screenshotView = ScreenshotView::Main; // --screenshot-view
     CalibrateOptions calibrate; // --calibrate DIR --board --square --output
     QString reportFile;     // --report FILE.csv or FILE.jsonl
     QString udpTarget;             // --udp HOST:PORT

@@ -15,8 +15,10 @@
 #include "core/teleop/SuggestionLink.h"
 
 #include <QJsonDocument>
+#include <QLayout>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <memory>
 
 namespace stereoavoid {
@@ -98,6 +100,20 @@ std::expected<void, StartFailure> startFromCommandLine(MainWindow &window, Pipel
 {
     if (auto checked = checkForWindow(options); !checked)
         return checked;
+    if (options.windowSize) {
+        // Smaller than its layout allows, the window would silently be larger than asked.
+        window.layout()->activate(); // the least size its docks and toolbar leave
+        const QSize least = window.layout()->totalMinimumSize().expandedTo(window.minimumSize());
+        if (least.width() > options.windowSize->width() || least.height() > options.windowSize->height())
+            return std::unexpected(StartFailure{
+                ExitBadUsage, QStringLiteral("--window-size: %1x%2 is smaller than the operator window can be (%3x%4)")
+                                  .arg(options.windowSize->width())
+                                  .arg(options.windowSize->height())
+                                  .arg(std::max(least.width(), options.windowSize->width()))
+                                  .arg(std::max(least.height(), options.windowSize->height()))
+                                  .toStdString()});
+        window.resize(*options.windowSize);
+    }
     // Read first, so that the source's own calibration is not used instead, but said after the
     // source's problems, as headless says them.
     std::optional<std::expected<StereoCalibration, std::string>> given;

@@ -5,6 +5,7 @@
 #include "app/SourceEndWatch.h"
 #include "core/pipeline/Pipeline.h"
 #include "ui/MainWindow.h"
+#include "ui/TeleopView.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -37,7 +38,10 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
     Pipeline pipeline;
     MainWindow window(pipeline, options.settings);
     window.setRenderEveryResult(true);
-    window.resize(1280, 800); // the same picture whatever the last session's window was
+    // The same picture whatever the last session's window was; --window-size is applied when
+    // the command line's settings are.
+    const QSize size = options.windowSize.value_or(QSize(1280, 800));
+    window.resize(size);
 
     int exitCode = ExitDone;
     const auto finish = [&](int code) {
@@ -55,7 +59,19 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
         say(QString::fromStdString(started.error().message));
         return started.error().exitCode;
     }
+    // Exactly the asked size in every picture, though a frame's texts may ask for more later.
+    window.setFixedSize(window.size());
     window.show();
+    QWidget *pictured = &window;
+    if (options.screenshotView == RunOptions::ScreenshotView::Teleop) {
+        // At the asked size rather than the screen's: the picture is the view an operator's
+        // screen of that size shows.
+        TeleopView *view = window.openTeleopView();
+        view->showNormal();
+        view->setGeometry(QRect(QPoint(0, 0), size));
+        view->setFixedSize(size);
+        pictured = view;
+    }
 
     long long saved = 0;
     QObject::connect(&window, &MainWindow::frameShown, &window, [&](const PipelineResult &result) {
@@ -65,7 +81,7 @@ int runScreenshots(const RunOptions &options, QTextStream &out, QTextStream &err
                                  .filePath(QStringLiteral("%1_%2.png")
                                                .arg(result.frame.report.frame, 6, 10, QLatin1Char('0'))
                                                .arg(originName(result.frame.report.source)));
-        if (!window.grab().save(path)) {
+        if (!pictured->grab().save(path)) {
             err << "stereo-avoid: " << path << ": cannot be written" << Qt::endl;
             return finish(ExitBadInput);
         }

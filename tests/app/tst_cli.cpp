@@ -1,5 +1,6 @@
 // The stereo-avoid program as a user runs it: JSON output, exit codes and messages.
 #include "tests/app/ProgramRun.h"
+#include "ui/DirectionStyle.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -494,20 +495,61 @@ private slots:
         for (const QString &name : shots) {
             const QImage image(QDir(dir).filePath(name));
             QCOMPARE(image.size(), QSize(1280, 800)); // the window's size
-            // Not blank: many colours (images, the colour bar, overlays), and the suggestion's green or orange.
+            // Not blank: many colours (images, the colour bar, overlays), and a direction's colour.
             QSet<QRgb> colours;
             bool suggestionColour = false;
             for (int y = 0; y < image.height(); y += 4) {
                 for (int x = 0; x < image.width(); x += 4) {
                     const QColor c = image.pixelColor(x, y);
                     colours.insert(c.rgb());
-                    suggestionColour = suggestionColour || c == QColor(46, 180, 90) || c == QColor(240, 170, 30)
-                        || c == QColor(220, 50, 50);
+                    for (stereoavoid::Direction d : {stereoavoid::Direction::Forward, stereoavoid::Direction::Left,
+                                                     stereoavoid::Direction::Right, stereoavoid::Direction::Rotate})
+                        suggestionColour = suggestionColour || c == stereoavoid::directionColor(d);
                 }
             }
             QVERIFY2(colours.size() > 500, qPrintable(QString::number(colours.size())));
             QVERIFY(suggestionColour);
         }
+    }
+
+    // SPEC 5: --window-size and --screenshot-view; the teleoperation view is dark, with the
+    // suggestion's arrow in its colour.
+    void screenshotsAtASizeOfEitherView_data()
+    {
+        QTest::addColumn<QString>("view");
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("main") << "main" << QSize(1024, 640);
+        QTest::newRow("teleop") << "teleop" << QSize(960, 540);
+    }
+
+    void screenshotsAtASizeOfEitherView()
+    {
+        QFETCH(QString, view);
+        QFETCH(QSize, size);
+        const QString dir = m_dir.filePath(QStringLiteral("shots-") + view);
+        const QString sizeText = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+        const Run r = run({"--screenshot", dir, "--frames", "1", "--window-size", sizeText, "--screenshot-view", view},
+                          {{"QT_QPA_PLATFORM", "offscreen"}});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QImage image(QDir(dir).filePath(QStringLiteral("000000_chair01_left.png")));
+        QCOMPARE(image.size(), size);
+        int dark = 0, total = 0, inDirectionColour = 0;
+        for (int y = 0; y < image.height(); y += 2) {
+            for (int x = 0; x < image.width(); x += 2) {
+                const QColor c = image.pixelColor(x, y);
+                ++total;
+                dark += c.lightness() < 30;
+                for (stereoavoid::Direction d : {stereoavoid::Direction::Forward, stereoavoid::Direction::Left,
+                                                 stereoavoid::Direction::Right, stereoavoid::Direction::Rotate})
+                    inDirectionColour += c == stereoavoid::directionColor(d);
+            }
+        }
+        QVERIFY2(inDirectionColour > 20, qPrintable(QString::number(inDirectionColour)));
+        // The teleoperation view's black surround, which the operator window does not have.
+        if (view == QLatin1String("teleop"))
+            QVERIFY2(dark > total / 5, qPrintable(QStringLiteral("%1 of %2").arg(dark).arg(total)));
+        else
+            QVERIFY2(dark < total / 5, qPrintable(QStringLiteral("%1 of %2").arg(dark).arg(total)));
     }
 
     void sweepOverThreeSettings()
@@ -973,6 +1015,19 @@ private slots:
         QTest::newRow("screenshots: a malformed source")
             << QStringList{"--screenshot", "/tmp/never-written", "--source", "v4l2:x"} << "needs a device number";
         QTest::newRow("screenshots: no folder") << QStringList{"--screenshot", ""} << "--screenshot needs the folder";
+        QTest::newRow("a window too small") << QStringList{"--screenshot", "/tmp/never-written", "--window-size", "200x100"}
+                                            << "--window-size: '200x100' is not WxH from 320x240 to 7680x4320";
+        QTest::newRow("a window size that is no size") << QStringList{"--window-size", "big"} << "'big' is not WxH";
+        QTest::newRow("a window size without a window") << QStringList{"--headless", "--window-size", "800x600"}
+                                                        << "--window-size sizes the operator window; this run has none";
+        QTest::newRow("a view that does not exist")
+            << QStringList{"--screenshot", "/tmp/never-written", "--screenshot-view", "side"}
+            << "--screenshot-view: 'side' is not one of main or teleop";
+        QTest::newRow("a window smaller than its layout")
+            << QStringList{"--screenshot", "/tmp/never-written", "--window-size", "320x240"}
+            << "--window-size: 320x240 is smaller than the operator window can be";
+        QTest::newRow("a view without screenshots") << QStringList{"--screenshot-view", "teleop"}
+                                                    << "--screenshot-view chooses what --screenshot pictures";
     }
 
     void badUsage()
