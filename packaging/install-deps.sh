@@ -4,7 +4,7 @@
 set -eu
 
 BUILD_DEPS="
-  build-essential cmake ninja-build pkg-config dpkg-dev file
+  build-essential cmake ninja-build pkg-config dpkg-dev file help2man man-db
   qt6-base-dev qt6-base-dev-tools libgl-dev
   libopencv-dev libdc1394-dev libeigen3-dev
 "
