@@ -57,7 +57,7 @@ constexpr OptionRow kOptions[] = {
     {"source", "SPEC",
      "Where pairs come from: sample (the bundled Bumblebee2 scenes, the default), dc1394[:GUID] (a Bumblebee2 on "
      "IEEE-1394), v4l2:N (a side-by-side USB stereo camera), video:FILE (side-by-side video), dir:PATH (a folder of "
-     "pairs), replay:DIR (a recording)."},
+     "pairs), replay:DIR (a recording), sim:COURSE (a simulated course: a file or a bundled name)."},
     {"frames", "N", "Stop after N frames."},
     {"loop", "", "Start a folder, video or recording again at its end."},
     {"fps", "X",
@@ -264,8 +264,10 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
                       QStringLiteral("a whole number from 0 to %1").arg(maximum));
     };
 
-    if (given("help"))
+    if (given("help") || given("help-all")) {
+        m_helpAll = given("help-all");
         return Outcome::ShowHelp;
+    }
     if (given("version"))
         return Outcome::ShowVersion;
     if (!m_parser.positionalArguments().isEmpty())
@@ -455,6 +457,19 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments)
                                            : RunOptions::Mode::Gui;
     o.logRules = text("log-rules");
     return Outcome::Run;
+}
+
+QString CommandLine::helpText() const
+{
+    QString text = m_parser.helpText();
+    if (!m_helpAll)
+        return text;
+    text += QStringLiteral("\nQt options (read by the window; see the QGuiApplication documentation):\n");
+    for (const char *name : kQtOptionsWithValue)
+        text += QStringLiteral("  -%1 <VALUE>\n").arg(QLatin1String(name));
+    for (const char *name : kQtSwitches)
+        text += QStringLiteral("  -%1\n").arg(QLatin1String(name));
+    return text;
 }
 
 } // namespace stereoavoid

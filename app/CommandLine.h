@@ -78,13 +78,15 @@ public:
     // The error is about a file (a profile that cannot be read), not about the options: exit 3.
     bool errorIsBadInput() const { return m_badInput; }
     // Needs a QCoreApplication.
-    QString helpText() const { return m_parser.helpText(); }
+    // --help-all adds the Qt options the window reads.
+    QString helpText() const;
 
 private:
     QCommandLineParser m_parser;
     RunOptions m_options;
     QString m_error;
     bool m_badInput = false;
+    bool m_helpAll = false;
 };
 
 } // namespace stereoavoid

@@ -1215,6 +1215,16 @@ private slots:
                                    "--white-balance <auto|U,V>"})
             QVERIFY2(r.out.contains(option), option);
     }
+
+    // --help lists --help-all; it prints the help and the Qt options and ends, with no window.
+    void helpAllAddsTheQtOptions()
+    {
+        const Run r = run({"--help-all"}, {{"QT_QPA_PLATFORM", "no-such-platform"}});
+        QCOMPARE(r.exitCode, 0);
+        for (const char *text : {"--matcher <NAME>", "--window-size <WxH>", "-platform <VALUE>", "-reverse"})
+            QVERIFY2(r.out.contains(text), text);
+        QVERIFY(!run({"--help"}).out.contains("-platform <VALUE>"));
+    }
 };
 
 QTEST_MAIN(TestCli)
