@@ -16,6 +16,11 @@ QColor directionColor(Direction direction);
 QColor unknownColor();
 // An obstacle ahead, a blocked window: stop's colour, the one that says "not forward".
 QColor alarmColor();
+// WCAG's contrast ratio of two colours (1 to 21).
+double contrastRatio(const QColor &a, const QColor &b);
+// `colour` darkened (on a light background) or lightened (on a dark one) until text in it has
+// `minContrast` against `background`: 3 for large bold text, 4.5 for body text (WCAG AA).
+QColor readableOn(const QColor &colour, const QColor &background, double minContrast);
 QString directionSymbol(Direction direction); // an arrow, or the turn-around sign
 QString directionLabel(Direction direction);  // "FORWARD", "TURN AROUND", ...
 // The direction a window stands for: left, center (forward), right.

@@ -175,7 +175,8 @@ void SuggestionWidget::paintEvent(QPaintEvent *)
     const double scale = words.size() > 16 ? 1.1 : 1.6;
     font.setPointSizeF(font.pointSizeF() * scale);
     painter.setFont(font);
-    painter.setPen(color);
+    const QColor background = palette().color(QPalette::Window);
+    painter.setPen(m_available ? readableOn(color, background, 3.0) : color);
     painter.drawText(labelBox, Qt::AlignCenter | Qt::TextWordWrap, painter.fontMetrics().elidedText(words, Qt::ElideRight, int(labelBox.width() * 2 - 8)));
 
     // Every method's outcome, the selected one framed.
@@ -193,7 +194,8 @@ void SuggestionWidget::paintEvent(QPaintEvent *)
             painter.setBrush(Qt::NoBrush);
             painter.drawRoundedRect(box, 4, 4);
         }
-        painter.setPen(m_available ? directionColor(outcome) : palette().color(QPalette::Disabled, QPalette::WindowText));
+        painter.setPen(m_available ? readableOn(directionColor(outcome), background, 4.5)
+                                   : palette().color(QPalette::Disabled, QPalette::WindowText));
         const QString text = QStringLiteral("%1 %2").arg(QLatin1String(methods[i].second),
                                                          m_available ? directionSymbol(outcome) : QStringLiteral("-"));
         painter.drawText(box, Qt::AlignCenter, text);

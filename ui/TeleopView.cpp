@@ -258,7 +258,7 @@ void TeleopView::paintEvent(QPaintEvent *)
         colour = directionColor(*shown);
         paintDirectionSymbol(painter, symbolBox, *shown, colour);
     }
-    painter.setPen(colour);
+    painter.setPen(readableOn(colour, kBackground, 3.0));
     painter.setFont(sizedFont(font(), captionHeight * 0.55, true));
     painter.drawText(captionBox, Qt::AlignCenter, shown ? suggestionText() : QString());
 

@@ -104,6 +104,27 @@ private slots:
         QVERIFY(unknownWindowColor() == unknownColor());
     }
 
+    // Captions in a direction's colour are darkened or lightened until they can be read, on the
+    // light and dark themes and the teleoperation view's black.
+    void textInADirectionsColourCanBeRead()
+    {
+        for (const QColor background : {QColor(Qt::white), QColor(239, 239, 239), QColor(49, 54, 59), QColor(12, 12, 12)}) {
+            for (const Named &n : palette()) {
+                for (double wanted : {3.0, 4.5}) {
+                    const QColor text = readableOn(n.colour, background, wanted);
+                    QVERIFY2(contrastRatio(text, background) >= wanted,
+                             qPrintable(QStringLiteral("%1 on %2: %3").arg(QLatin1String(n.name), background.name())
+                                            .arg(contrastRatio(text, background))));
+                    if (contrastRatio(n.colour, background) >= wanted)
+                        QVERIFY(text == n.colour); // left as it is where it can be read
+                    else if (n.colour.hsvSaturation() > 50 && text.hsvSaturation() > 20)
+                        QVERIFY2(std::abs(text.hsvHue() - n.colour.hsvHue()) <= 8, n.name); // the same hue
+                }
+            }
+        }
+        QCOMPARE(contrastRatio(Qt::black, Qt::white), 21.0);
+    }
+
     void everyDirectionHasItsOwnSymbol()
     {
         QSet<QString> symbols;
