@@ -266,7 +266,7 @@ private slots:
         QTest::addColumn<QString>("problem");
         QTest::newRow("data shorter than the header says") << QByteArray("Pf\n4 4\n-1.0\n0123456789") << "truncated PFM";
         QTest::newRow("no height") << QByteArray("Pf\n4 x\n-1.0\n") << "no valid width and height";
-        QTest::newRow("zero scale") << QByteArray("Pf\n1 1\n0\n\0\0\0\0", 15) << "no valid scale";
+        QTest::newRow("zero scale") << QByteArray("Pf\n1 1\n0\n\0\0\0\0", 13) << "no valid scale";
         QTest::newRow("colour PFM") << QByteArray("PF\n1 1\n-1.0\n000011112222") << "3 channels";
     }
 

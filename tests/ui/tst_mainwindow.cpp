@@ -285,7 +285,10 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
         QTest::keyClick(&window, Qt::Key_Space); // pause
         QVERIFY(pipeline.isPaused());
-        QTest::qWait(400);
+        // A frame in flight at the pause is still shown; none after it.
+        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
+        QCoreApplication::processEvents(); // its result, posted before the pipeline fell idle
+        window.renderNow();
         const long long paused = window.framesShown();
         QTest::qWait(400);
         QCOMPARE(window.framesShown(), paused);
