@@ -18,11 +18,12 @@ export XDG_RUNTIME_DIR="$work/runtime"
 mkdir -m 700 "$work/runtime"
 
 # shot NAME FRAME [OPTION...]: the window on frame FRAME (from 0) of a source (the sample
-# unless an option names another), as the program pictures it with --screenshot.
+# unless an option names another), as the program pictures it with --screenshot; FPS is the
+# playback rate (default 0: as fast as the frames are processed).
 shot() {
     name=$1 frame=$2
     shift 2
-    "$program" --screenshot "$work/$name" --frames $((frame + 1)) --fps 0 --window-size "$size" "$@" >"$work/$name.list"
+    "$program" --screenshot "$work/$name" --frames $((frame + 1)) --fps "${FPS:-0}" --window-size "$size" "$@" >"$work/$name.list"
     cp "$(tail -n 1 "$work/$name.list")" "$out/$name.png"
     echo "$out/$name.png"
 }
@@ -58,13 +59,14 @@ figure() {
     ground-fit) shot ground-fit 0 --source sim:pitched --ground fit ;;
     course) shot course 12 --source sim:corridor ;;
     teleop) shot teleop 2 --screenshot-view teleop ;;
+    timeline) FPS=4 shot timeline 59 --loop ;;
     sweep) sweep --sweep threshold=40:200:20 ;;
     evaluate-dead-end) evaluate dead-end ;;
     esac
 }
 
 all="window threshold-60 stones rate-0.05 chair method-mean min-known-0.6 band block-7 matcher-sgbm ground-off
-ground-fit course teleop sweep evaluate-dead-end"
+ground-fit course teleop timeline sweep evaluate-dead-end"
 # shellcheck disable=SC2086 # the names are words
 for name in ${*:-$all}; do
     case " $(echo $all) " in
