@@ -696,12 +696,19 @@ private slots:
         QVERIFY2(received.size() >= 5, qPrintable(QString::number(received.size())));
         for (qsizetype i = 0; i < received.size(); ++i)
             QCOMPARE(received[i]["datagram"].toInteger(), i + 1);
-        QCOMPARE(received.first()["sequence"].toInt(), 0);
-        QVERIFY(received.first()["windows"].toArray().size() == 3);
-        QVERIFY(received.first().contains("raw") && received.first().contains("latency_ms"));
-        QVERIFY(received.first()["sent_ms"].toInteger() > 0);
+        // A slow start (a sanitizer build) has the watchdog stop before the first frame: fail safe.
+        qsizetype frame0 = 0;
+        while (frame0 < received.size() && received[frame0]["sequence"].toInt() == -1) {
+            QCOMPARE(received[frame0]["suggestion"].toString(), QStringLiteral("stop"));
+            ++frame0;
+        }
+        QVERIFY2(received.size() >= frame0 + 5, qPrintable(QString::number(received.size())));
+        QCOMPARE(received[frame0]["sequence"].toInt(), 0);
+        QVERIFY(received[frame0]["windows"].toArray().size() == 3);
+        QVERIFY(received[frame0].contains("raw") && received[frame0].contains("latency_ms"));
+        QVERIFY(received[frame0]["sent_ms"].toInteger() > 0);
         qsizetype frame1 = -1;
-        for (qsizetype i = 1; i < received.size(); ++i) {
+        for (qsizetype i = frame0 + 1; i < received.size(); ++i) {
             if (received[i]["suggestion"].toString() != QLatin1String("stop")) {
                 frame1 = i;
                 break;
@@ -709,7 +716,7 @@ private slots:
             QVERIFY(received[i]["reason"].toString().contains(QLatin1String("no fresh result")));
             QCOMPARE(received[i]["sequence"].toInt(), 0);
         }
-        QVERIFY2(frame1 >= 3, "stop is sent again while the results are stale"); // >= 2 stops in the 700 ms gap
+        QVERIFY2(frame1 >= frame0 + 3, "stop is sent again while the results are stale"); // >= 2 stops in the 700 ms gap
         QCOMPARE(received[frame1]["sequence"].toInt(), 1); // it recovers by itself
         QCOMPARE(received.last()["suggestion"].toString(), QStringLiteral("stop"));
         QCOMPARE(received.last()["reason"].toString(), QStringLiteral("stream closed"));
