@@ -157,6 +157,10 @@ void Pipeline::stopCapture()
     }
     if (source)
         source->close(); // a grab waiting on the device returns now
+    {
+        // Through the mutex: a waiter between its check and its sleep cannot miss the stop.
+        const std::lock_guard lock(m_pauseMutex);
+    }
     m_pauseChanged.notify_all();
     m_captureThread.join();
 }
@@ -276,12 +280,20 @@ void Pipeline::captureLoop(std::stop_token stop)
             continue; // one bad frame (a mismatched pair, a corrupt frame): the next may be fine
         }
         const double waitMs = millisecondsSince(*std::exchange(waitingSince, std::nullopt));
-        ++captured;
         if (m_paused) {
-            const std::lock_guard lock(m_pauseMutex);
-            if (m_stepsRequested > 0)
+            // The pause came while this frame was being grabbed. A pause freezes the view at
+            // once: a file's frame waits for play or a step; a camera's is dropped, since it
+            // would be stale by then (a newer one comes).
+            std::unique_lock lock(m_pauseMutex);
+            if (m_stepsRequested == 0 && source->isLive())
+                continue;
+            m_pauseChanged.wait(lock, [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; });
+            if (stop.stop_requested())
+                break;
+            if (m_paused && m_stepsRequested > 0)
                 --m_stepsRequested;
         }
+        ++captured;
         const long long skippedNow = source->framesSkipped();
         const long long skippedBefore = skippedNow - std::exchange(skipped, skippedNow);
         m_skippedFrames = skippedNow;

@@ -120,6 +120,8 @@ public:
     void setSkipsPerFrame(int skips) { m_skipsPerFrame = skips; }
     long long framesSkipped() const override { return m_skipped; }
     void setPace(std::chrono::milliseconds pace) { m_pace = pace; }
+    void setLive(bool live) { m_live = live; }
+    bool isLive() const override { return m_live; }
     // A held grab serves a frame.
     void release()
     {
@@ -198,6 +200,7 @@ private:
     std::string m_name;
     std::vector<Step> m_script;
     Step m_then;
+    bool m_live = false;
     std::size_t m_position = 0; // the capture thread's alone
     int m_served = 0;
     std::chrono::milliseconds m_pace{0};
@@ -443,6 +446,43 @@ private slots:
         QCOMPARE(resultAt(results, 1).frame.report.frame, resultAt(results, 0).frame.report.frame + 1);
         pipeline.resume();
         QTRY_VERIFY_WITH_TIMEOUT(results.count() >= 5, 10000);
+        pipeline.stop();
+    }
+
+    // A pause that comes while a frame is being grabbed freezes the view at once: a file's frame
+    // waits for the step, a camera's is dropped (stale by then) and the step takes the next.
+    void aPauseDuringAGrabFreezesTheView_data()
+    {
+        QTest::addColumn<bool>("live");
+        QTest::newRow("a file") << false;
+        QTest::newRow("a camera") << true;
+    }
+
+    void aPauseDuringAGrabFreezesTheView()
+    {
+        QFETCH(bool, live);
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("held", std::vector<Step>{}, Step::Hold);
+        ScriptedSource *held = source.get();
+        held->setLive(live);
+        pipeline.setSource(std::move(source));
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        held->release();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(held->grabs() == 2, 5000); // the capture thread waits in the next grab
+        pipeline.pause();
+        held->release(); // that grab returns after the pause
+        QTest::qWait(300);
+        QCOMPARE(results.count(), 1);
+        pipeline.step();
+        if (live)
+            held->release();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 2, 5000);
+        QCOMPARE(resultAt(results, 1).frame.report.source, std::string(live ? "held#2" : "held#1"));
+        QTest::qWait(300);
+        QCOMPARE(results.count(), 2); // one frame per step
         pipeline.stop();
     }
 

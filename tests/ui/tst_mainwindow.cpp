@@ -132,7 +132,12 @@ private slots:
         QTest::keyClick(&window, Qt::Key_1);
         QCOMPARE(window.settings().decision.method == DecisionMethod::Mean, true);
         pipeline.pause();
-        QTRY_VERIFY_WITH_TIMEOUT(window.suggestionWidget()->suggestion() == Direction::Left, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
+        QCoreApplication::processEvents();
+        window.renderNow();
+        const auto meanOfShown = [&] { return window.shownResult()->frame.report.decision.decisions.of(DecisionMethod::Mean); };
+        QTRY_VERIFY_WITH_TIMEOUT(window.suggestionWidget()->suggestion() == meanOfShown(), 5000);
+        QVERIFY(window.suggestionWidget()->suggestion() != Direction::Forward); // mean never says forward on the sample
 
         // A very low T with the blind left window read as blocked, decided again on the paused
         // frame: multi turns around.
