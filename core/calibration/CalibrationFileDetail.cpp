@@ -2,7 +2,9 @@
 
 #include <Eigen/LU>
 
+#include <QByteArray>
 #include <QUtf8StringView>
+#include <QXmlStreamReader>
 
 #include <algorithm>
 #include <array>
@@ -259,6 +261,16 @@ Expected<cv::FileStorage> openStorage(const std::string &file)
         return fail(file, "is not a text file (it holds bytes that are not UTF-8)");
     if (text[first] != '<' && text[first] != '{' && topLevelIsList(text))
         return fail(file, "is a list at its top level, not a map of calibration fields");
+    // OpenCV 4.6's XML parser crashes on some malformed files (an attribute with no value at the
+    // end, found by fuzzing); every file it writes is well-formed XML, so Qt's reader checks first.
+    if (text[first] == '<') {
+        QXmlStreamReader xml(QByteArray::fromStdString(text));
+        while (!xml.atEnd())
+            xml.readNext();
+        if (xml.hasError())
+            return fail(file, "line " + std::to_string(xml.lineNumber()) + ": not well-formed XML ("
+                                  + xml.errorString().toStdString() + ")");
+    }
 
     // FileStorage recognises YAML only by its "%YAML:1.0" header (ROS and BoofCV write none), so
     // the header is added in memory. XML and JSON are recognised as they are.

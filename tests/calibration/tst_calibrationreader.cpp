@@ -483,6 +483,13 @@ private slots:
         QTest::newRow("a bracket never closed")
             << "open.yaml" << QByteArray("M1: [ 1, 2,\n  3\nD1: 4\n") << "" << none
             << QStringList{"open.yaml", "line 3: a [ or { is never closed"};
+        // OpenCV's XML parser crashed on these (found by fuzzing).
+        QTest::newRow("an XML attribute with no value at the end")
+            << "crash.xml" << QByteArray("<?xml version=") << "" << none
+            << QStringList{"crash.xml", "line 1: not well-formed XML"};
+        QTest::newRow("XML cut short")
+            << "short.xml" << QByteArray("<?xml version=\"1.0\"?>\n<opencv_storage>\n<M1 type_id=\"opencv-matrix\">") << ""
+            << none << QStringList{"short.xml", "not well-formed XML"};
         QTest::newRow("not YAML at all") << "garbage.yml" << QByteArray("{{{ ::: [") << "" << none
                                          << QStringList{"garbage.yml", "cannot be parsed"};
         QTest::newRow("binary data (a JPEG header)")
