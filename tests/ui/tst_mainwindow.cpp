@@ -45,6 +45,17 @@ using namespace stereoavoid;
 
 namespace {
 
+// After a pause: the pipeline idle, the result of a frame in flight at the pause delivered and
+// painted. Nothing more comes until play or a step.
+[[nodiscard]] bool settleOnTheLastFrame(const Pipeline &pipeline, MainWindow &window)
+{
+    if (!QTest::qWaitFor([&] { return pipeline.isIdle(); }, 10000))
+        return false;
+    QCoreApplication::processEvents(); // a result posted before the pipeline fell idle
+    window.renderNow();
+    return true;
+}
+
 // The window at a given size, shown and active, playing the sample in a loop.
 struct SampleWindow {
     Pipeline pipeline;
@@ -132,9 +143,7 @@ private slots:
         QTest::keyClick(&window, Qt::Key_1);
         QCOMPARE(window.settings().decision.method == DecisionMethod::Mean, true);
         pipeline.pause();
-        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
-        QCoreApplication::processEvents();
-        window.renderNow();
+        QVERIFY(settleOnTheLastFrame(pipeline, window));
         const auto meanOfShown = [&] { return window.shownResult()->frame.report.decision.decisions.of(DecisionMethod::Mean); };
         QTRY_VERIFY_WITH_TIMEOUT(window.suggestionWidget()->suggestion() == meanOfShown(), 5000);
         QVERIFY(window.suggestionWidget()->suggestion() != Direction::Forward); // mean never says forward on the sample
@@ -291,9 +300,7 @@ private slots:
         QTest::keyClick(&window, Qt::Key_Space); // pause
         QVERIFY(pipeline.isPaused());
         // A frame in flight at the pause is still shown; none after it.
-        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
-        QCoreApplication::processEvents(); // its result, posted before the pipeline fell idle
-        window.renderNow();
+        QVERIFY(settleOnTheLastFrame(pipeline, window));
         const long long paused = window.framesShown();
         QTest::qWait(400);
         QCOMPARE(window.framesShown(), paused);
@@ -348,8 +355,7 @@ private slots:
         QCOMPARE(inPanel.framesPerSecond, 10.0);
         QTRY_VERIFY_WITH_TIMEOUT(window.framesShown() >= 1, 20000);
         QTest::keyClick(&window, Qt::Key_Space); // pause, so that the newest frame stays put
-        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 10000);
-        window.renderNow();
+        QVERIFY(settleOnTheLastFrame(pipeline, window));
 
         CalibrationWizard *wizard = window.openCalibrationWizard();
         QVERIFY(wizard->hasLiveSource());
