@@ -5,6 +5,7 @@ stereoavoid_add_module(stereo
         StereoPairCheck.h StereoPairCheck.cpp
         StereoMatcher.h StereoMatcher.cpp
         Rectifier.h Rectifier.cpp
+        SpeckleFilter.h SpeckleFilter.cpp
         StereoProcessor.h StereoProcessor.cpp
         sad/SadBlockMatcher.h sad/SadBlockMatcher.cpp
         sad/SadBlockBand.h sad/SadBlockKernel.h sad/SadBlockMatcherAvx2.cpp sad/SadBlockMatcherAvx512.cpp

@@ -301,7 +301,7 @@ std::expected<DisparityMap, std::string> SadBlockMatcher::compute(const cv::Mat 
     // Speckle range in pixels, as the parameter table has it (StereoSGBM's reading; StereoBM
     // itself reads the same number in 1/16 px).
     if (p.speckleWindowSize > 0)
-        cv::filterSpeckles(m_fixedPoint, filtered, p.speckleWindowSize, 16.0 * p.speckleRange, m_speckleBuffer);
+        m_speckleFilter.apply(m_fixedPoint, filtered, p.speckleWindowSize, 16 * std::min(p.speckleRange, INT_MAX / 16));
 
     DisparityMap map;
     map.blindColumns = blindColumns(p, g.width);

@@ -2,6 +2,7 @@
 
 #include "core/disparity/DisparityMap.h"
 #include "core/stereo/MatcherParameters.h"
+#include "core/stereo/SpeckleFilter.h"
 
 #include <opencv2/core.hpp>
 
@@ -81,7 +82,7 @@ private:
     std::vector<BandScratch> m_bands;
     std::vector<int> m_firstIndex, m_lastIndex, m_chunkBegin, m_chunkEnd, m_columnBegin, m_columnEnd;
     cv::Mat m_fixedPoint;
-    cv::Mat m_speckleBuffer;
+    SpeckleFilter m_speckleFilter;
 };
 
 } // namespace stereoavoid
