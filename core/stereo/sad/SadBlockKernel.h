@@ -78,11 +78,14 @@ struct VectorKernel {
                                                   cv::v_int16 &n1)
     {
         if constexpr (Update) {
-            cv::v_uint16 i0, i1, o0, o1;
-            cv::v_expand(cv::v_absdiff(li, cv::vx_load(rightIn + j)), i0, i1);
-            cv::v_expand(cv::v_absdiff(lo, cv::vx_load(rightOut + j)), o0, o1);
-            n0 = cv::v_add_wrap(cv::vx_load(column + j), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i0, o0)));
-            n1 = cv::v_add_wrap(cv::vx_load(column + j + kHalf), cv::v_reinterpret_as_s16(cv::v_sub_wrap(i1, o1)));
+            // Pre-filtered pixels are at most 126, so the change fits a signed byte: one widening
+            // instead of two.
+            const cv::v_uint8 entering = cv::v_absdiff(li, cv::vx_load(rightIn + j));
+            const cv::v_uint8 leaving = cv::v_absdiff(lo, cv::vx_load(rightOut + j));
+            cv::v_int16 d0, d1;
+            cv::v_expand(cv::v_reinterpret_as_s8(cv::v_sub_wrap(entering, leaving)), d0, d1);
+            n0 = cv::v_add_wrap(cv::vx_load(column + j), d0);
+            n1 = cv::v_add_wrap(cv::vx_load(column + j + kHalf), d1);
             cv::v_store(column + j, n0);
             cv::v_store(column + j + kHalf, n1);
         } else {
@@ -102,6 +105,7 @@ struct VectorKernel {
     {
         cv::v_int16 a[N], b[N];
         const Cost *start = costRow(xBegin - 1);
+        #pragma GCC unroll 16
         for (int k = 0; k < N; ++k) {
             a[k] = cv::vx_load(start + k * kChunk);
             b[k] = cv::vx_load(start + k * kChunk + kHalf);
@@ -113,6 +117,7 @@ struct VectorKernel {
             const cv::v_uint8 li = cv::vx_setall_u8(leftIn[c]), lo = cv::vx_setall_u8(leftOut[c]);
             Cost *costs = costRow(x);
             cv::v_int16 best = cv::vx_setall_s16(SHRT_MAX);
+            #pragma GCC unroll 16
             for (int k = 0; k < N; ++k) {
                 const int j = k * kChunk;
                 cv::v_int16 n0, n1;

@@ -46,6 +46,7 @@ void prefilterXSobel(const cv::Mat &src, cv::Mat &dst, int cap)
         const uchar *r1 = src.ptr<uchar>(y);
         const uchar *r2 = src.ptr<uchar>(y < height - 1 ? y + 1 : std::max(height - 2, 0));
         out[0] = out[width - 1] = static_cast<uchar>(cap);
+#pragma omp simd // the rows never overlap: vectorized without a run-time check
         for (int x = 1; x < width - 1; ++x) {
             const int v = (r0[x + 1] - r0[x - 1]) + 2 * (r1[x + 1] - r1[x - 1]) + (r2[x + 1] - r2[x - 1]);
             out[x] = static_cast<uchar>(std::clamp(v + cap, 0, 2 * cap));
