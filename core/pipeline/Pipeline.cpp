@@ -194,6 +194,8 @@ void Pipeline::beginGeneration()
 
 void Pipeline::pause()
 {
+    // Under the lock the capture thread hands frames on with: see captureLoop.
+    const std::lock_guard lock(m_pauseMutex);
     m_paused = true;
 }
 
@@ -280,18 +282,24 @@ void Pipeline::captureLoop(std::stop_token stop)
             continue; // one bad frame (a mismatched pair, a corrupt frame): the next may be fine
         }
         const double waitMs = millisecondsSince(*std::exchange(waitingSince, std::nullopt));
-        if (m_paused) {
-            // The pause came while this frame was being grabbed. A pause freezes the view at
-            // once: a file's frame waits for play or a step; a camera's is dropped, since it
-            // would be stale by then (a newer one comes).
+        {
+            // Handed on (counted in flight) or held, decided under the lock pause() takes: a
+            // pause either comes first, and the frame is held, or finds the frame in flight, so
+            // that isIdle() never says idle while a frame is still to be shown.
             std::unique_lock lock(m_pauseMutex);
-            if (m_stepsRequested == 0 && source->isLive())
-                continue;
-            m_pauseChanged.wait(lock, [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; });
-            if (stop.stop_requested())
-                break;
-            if (m_paused && m_stepsRequested > 0)
-                --m_stepsRequested;
+            if (m_paused) {
+                // The pause came while this frame was being grabbed. A pause freezes the view at
+                // once: a file's frame waits for play or a step; a camera's is dropped, since it
+                // would be stale by then (a newer one comes).
+                if (m_stepsRequested == 0 && source->isLive())
+                    continue;
+                m_pauseChanged.wait(lock, [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; });
+                if (stop.stop_requested())
+                    break;
+                if (m_paused && m_stepsRequested > 0)
+                    --m_stepsRequested;
+            }
+            ++m_inFlight;
         }
         ++captured;
         const long long skippedNow = source->framesSkipped();
@@ -299,8 +307,8 @@ void Pipeline::captureLoop(std::stop_token stop)
         m_skippedFrames = skippedNow;
         m_recorder.record(*pair, skippedBefore); // queued or counted as left out; never waits
         std::shared_ptr<FrameSource> driven = source->robotDrive() ? source : nullptr;
-        if (!m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow, std::move(driven)}))
-            ++m_inFlight;
+        if (m_frames.put(Job{std::move(*pair), waitMs, generation, skippedNow, std::move(driven)}))
+            --m_inFlight; // it took the place of a frame not yet processed, which is gone
     }
 }
 

@@ -118,7 +118,38 @@ public:
     std::string description() const override { return m_name; }
     // As a camera that drains its ring: each frame served comes after `skips` it passed over.
     void setSkipsPerFrame(int skips) { m_skipsPerFrame = skips; }
-    long long framesSkipped() const override { return m_skipped; }
+    long long framesSkipped() const override
+    {
+        // Asked by the capture thread after each grab, on the way to handing the frame on.
+        std::unique_lock lock(m_askMutex);
+        if (m_holdAsk && m_grabs == m_holdAskAfterGrab) {
+            m_askHeld = true;
+            m_askWake.notify_all();
+            m_askWake.wait(lock, [this] { return !m_holdAsk; });
+            m_askHeld = false;
+        }
+        return m_skipped;
+    }
+    // Holds the capture thread when it asks framesSkipped() after grab `grab`, until let go.
+    void holdAfterGrab(int grab)
+    {
+        const std::lock_guard lock(m_askMutex);
+        m_holdAsk = true;
+        m_holdAskAfterGrab = grab;
+    }
+    bool heldAfterGrab() const
+    {
+        const std::lock_guard lock(m_askMutex);
+        return m_askHeld;
+    }
+    void letGo()
+    {
+        {
+            const std::lock_guard lock(m_askMutex);
+            m_holdAsk = false;
+        }
+        m_askWake.notify_all();
+    }
     void setPace(std::chrono::milliseconds pace) { m_pace = pace; }
     void setLive(bool live) { m_live = live; }
     bool isLive() const override { return m_live; }
@@ -215,6 +246,11 @@ private:
     std::function<std::int64_t()> m_clock;
     std::atomic<int> m_stamped{0};
     std::shared_ptr<RobotDrive> m_robot;
+    mutable std::mutex m_askMutex;
+    mutable std::condition_variable m_askWake;
+    bool m_holdAsk = false;
+    mutable bool m_askHeld = false;
+    int m_holdAskAfterGrab = 0;
 };
 
 using Step = ScriptedSource::Step;
@@ -483,6 +519,36 @@ private slots:
         QCOMPARE(resultAt(results, 1).frame.report.source, std::string(live ? "held#2" : "held#1"));
         QTest::qWait(300);
         QCOMPARE(results.count(), 2); // one frame per step
+        pipeline.stop();
+    }
+
+    // A frame the capture thread took before a pause is still on its way to the view: the
+    // pipeline is not idle until it is shown, and nothing comes after it.
+    void aFrameTakenBeforeAPauseIsInFlight()
+    {
+        Pipeline pipeline;
+        QVERIFY(pipeline.setSettings(smallSearch()));
+        auto source = std::make_unique<ScriptedSource>("taken", std::vector<Step>{}, Step::Hold);
+        ScriptedSource *taken = source.get();
+        taken->holdAfterGrab(2);
+        pipeline.setSource(std::move(source));
+        const auto letGo = qScopeGuard([taken] { taken->letGo(); }); // a failed check must not leave it held
+        QSignalSpy results(&pipeline, &Pipeline::resultReady);
+        pipeline.start();
+        taken->release();
+        QTRY_VERIFY_WITH_TIMEOUT(results.count() == 1, 5000);
+        taken->release(); // the second frame, held after its grab
+        QTRY_VERIFY_WITH_TIMEOUT(taken->heldAfterGrab(), 5000);
+        pipeline.pause();
+        QVERIFY(!pipeline.isIdle());
+        taken->letGo();
+        QTRY_VERIFY_WITH_TIMEOUT(pipeline.isIdle(), 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(results.count(), 2, 5000);
+        QCOMPARE(resultAt(results, 1).frame.report.source, std::string("taken#1"));
+        taken->release(); // a third frame grabbed while paused waits for play or a step
+        QTest::qWait(300);
+        QCOMPARE(results.count(), 2);
+        QVERIFY(pipeline.isIdle());
         pipeline.stop();
     }
 
