@@ -239,6 +239,9 @@ void MainWindow::buildDocks()
     m_courseDock = dock(tr("Course"), QStringLiteral("courseDock"), m_coursePanel, this);
     tabifyDockWidget(cameraDock, m_courseDock);
     sourceDock->raise();
+    // The six tabs down the side: across the bottom they held the left docks wider than any of
+    // their panels needs, and still cut every title short.
+    setTabPosition(Qt::LeftDockWidgetArea, QTabWidget::West);
     // As narrow as they go without clipping (each stops at its minimum): the images get the rest.
     resizeDocks({sourceDock, suggestionDock}, {300, 300}, Qt::Horizontal);
 

@@ -232,6 +232,22 @@ QWidget *ParameterPanel::buildGroup(std::string_view group, QWidget *parent)
         label->setToolTip(toolTipOf(spec));
         label->setBuddy(editor->focusProxy() ? editor->focusProxy() : editor);
         form->addRow(label, editor);
+        if (spec.key == "threshold" && m_thresholdMetres) {
+            // On a row of its own: beside T's box it made the panel wider than every other row.
+            auto *metresLabel = new QLabel(tr("T as distance"), box);
+            metresLabel->setToolTip(m_thresholdMetres->toolTip());
+            metresLabel->setBuddy(m_thresholdMetres);
+            auto *metresLine = new QWidget(box);
+            auto *metresLayout = new QHBoxLayout(metresLine);
+            metresLayout->setContentsMargins(0, 0, 0, 0);
+            metresLayout->addStretch(1);
+            metresLayout->addWidget(m_thresholdMetres);
+            form->addRow(metresLabel, metresLine);
+            m_metresForm = form;
+            m_metresLine = metresLine;
+            form->setRowVisible(metresLine, false);
+            m_thresholdMetres->hide();
+        }
         m_rows.push_back(row);
     }
     return box;
@@ -338,7 +354,7 @@ QWidget *ParameterPanel::buildEditor(Row &row, QWidget *parent)
     line->setFocusProxy(spinBox);
 
     if (spec.key == "threshold") {
-        m_thresholdMetres = new QDoubleSpinBox(line);
+        m_thresholdMetres = new QDoubleSpinBox(parent);
         m_thresholdMetres->setObjectName(QStringLiteral("threshold-metres"));
         m_thresholdMetres->setToolTip(
             tr("<p>The distance at which an obstacle has disparity T: Z = f B / T, from the calibration. "
@@ -350,9 +366,7 @@ QWidget *ParameterPanel::buildEditor(Row &row, QWidget *parent)
         m_thresholdMetres->setRange(kMinMetres, kMaxMetres);
         m_thresholdMetres->setKeyboardTracking(false);
         m_thresholdMetres->setAlignment(Qt::AlignRight);
-        m_thresholdMetres->hide();
-        guardWheel(m_thresholdMetres);
-        layout->addWidget(m_thresholdMetres);
+        guardWheel(m_thresholdMetres); // its own row, under T's (see buildGroup)
     }
     return line;
 }
@@ -508,6 +522,7 @@ void ParameterPanel::showMetres()
 {
     if (!m_thresholdMetres)
         return;
+    m_metresForm->setRowVisible(m_metresLine, m_calibration.has_value());
     m_thresholdMetres->setVisible(m_calibration.has_value());
     if (!m_calibration)
         return;

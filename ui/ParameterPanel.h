@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QScrollArea;
 class QSlider;
@@ -115,6 +116,8 @@ private:
     std::vector<Row> m_rows;
     QScrollArea *m_scroll = nullptr;
     QDoubleSpinBox *m_thresholdMetres = nullptr;
+    QFormLayout *m_metresForm = nullptr; // the row holding it, shown when calibrated
+    QWidget *m_metresLine = nullptr;
     QLabel *m_message = nullptr;
     QString m_lastProfilePath;
 };

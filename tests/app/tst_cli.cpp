@@ -519,7 +519,7 @@ private slots:
         QTest::addColumn<QString>("view");
         QTest::addColumn<QSize>("size");
         QTest::newRow("main") << "main" << QSize(1024, 640);
-        QTest::newRow("teleop") << "teleop" << QSize(960, 540);
+        QTest::newRow("teleop") << "teleop" << QSize(1024, 576);
     }
 
     void screenshotsAtASizeOfEitherView()
