@@ -21,9 +21,6 @@ QString number(double value, int decimals)
     return QString::number(value, 'f', decimals);
 }
 
-// The fill of holes is not part of this version: every run has it off.
-constexpr const char *kFill = "off";
-
 QJsonObject evaluationJson(const CourseRun &run)
 {
     const SimRunResults &r = run.results;
@@ -44,7 +41,7 @@ QJsonObject evaluationJson(const CourseRun &run)
                        {"min_known", p.minKnown},
                        {"invalid", qs(toString(p.invalid))},
                        {"ground", qs(toString(p.ground.mode))},
-                       {"fill", kFill},
+                       {"fill", qs(toString(p.fill.mode))},
                        {"frames", static_cast<qint64>(run.frames)}};
 }
 
@@ -90,7 +87,7 @@ QStringList evaluationRow(const CourseRun &run)
             QString::number(p.minKnown),
             qs(toString(p.invalid)),
             qs(toString(p.ground.mode)),
-            QString::fromLatin1(kFill),
+            qs(toString(p.fill.mode)),
             QString::number(run.frames)};
 }
 

@@ -183,7 +183,7 @@ private slots:
         QVERIFY(rows[1].startsWith("short-dead-end,mean,sad,false,0.8,"));
         QVERIFY(rows[2].startsWith("short-dead-end,threshold,sad,"));
         QVERIFY(rows[3].startsWith("short-dead-end,multi,sad,"));
-        QVERIFY(rows[3].endsWith(",60,0.2,0.25,zero,off,off,8"));
+        QVERIFY(rows[3].endsWith(",60,0.2,0.25,zero,off,near,8")); // the fill the runs had (SPEC 4d's default)
         QCOMPARE(r.err.count("evaluate "), 3); // a progress line per run
         QVERIFY(r.err.contains("evaluate: " + m_dir.filePath(QStringLiteral("evaluation-short-dead-end.png")).toUtf8()));
         const QImage picture(m_dir.filePath(QStringLiteral("evaluation-short-dead-end.png")));
@@ -193,7 +193,8 @@ private slots:
     void evaluateAsJsonLines()
     {
         const QString report = m_dir.filePath(QStringLiteral("evaluation.jsonl"));
-        const Run r = run(QStringList{"--evaluate", kDeadEnd, "--frames", "5", "--method", "mean", "--report", report}
+        const Run r = run(QStringList{"--evaluate", kDeadEnd, "--frames", "5", "--method", "mean", "--fill", "far",
+                                      "--report", report}
                           + kSmallCamera);
         QCOMPARE(r.exitCode, 0);
         QFile file(report);
@@ -205,6 +206,7 @@ private slots:
         QCOMPARE(multi["reached"].toBool(), false);
         QCOMPARE(multi["time_s"].toDouble(), 0.5);
         QVERIFY(multi["path_m"].isDouble());
+        QCOMPARE(multi["fill"].toString(), QStringLiteral("far")); // the runs' own fill
     }
 
     void evaluateRefusesWhatItCannotTake_data()
