@@ -241,6 +241,8 @@ void Pipeline::captureLoop(std::stop_token stop)
     m_skippedFrames = skipped;
     // Since the capture thread asked for the frame: kept across grabs that time out.
     std::optional<std::chrono::steady_clock::time_point> waitingSince;
+    // What ends a wait in the pause (with m_pauseMutex held): play, a step, or the stop.
+    const auto mayCapture = [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; };
     while (!stop.stop_requested()) {
         if (m_frameLimit >= 0 && captured >= m_frameLimit) {
             notify(Message::Kind::Ended, QStringLiteral("%1 frames captured").arg(captured), generation);
@@ -248,7 +250,7 @@ void Pipeline::captureLoop(std::stop_token stop)
         }
         {
             std::unique_lock lock(m_pauseMutex);
-            m_pauseChanged.wait(lock, [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; });
+            m_pauseChanged.wait(lock, mayCapture);
             if (stop.stop_requested())
                 break;
         }
@@ -293,7 +295,7 @@ void Pipeline::captureLoop(std::stop_token stop)
                 // would be stale by then (a newer one comes).
                 if (m_stepsRequested == 0 && source->isLive())
                     continue;
-                m_pauseChanged.wait(lock, [&] { return stop.stop_requested() || !m_paused || m_stepsRequested > 0; });
+                m_pauseChanged.wait(lock, mayCapture);
                 if (stop.stop_requested())
                     break;
                 if (m_paused && m_stepsRequested > 0)
