@@ -243,10 +243,8 @@ QWidget *ParameterPanel::buildGroup(std::string_view group, QWidget *parent)
             metresLayout->addStretch(1);
             metresLayout->addWidget(m_thresholdMetres);
             form->addRow(metresLabel, metresLine);
-            m_metresForm = form;
+            m_metresForm = form; // shown or hidden by showMetres, with the calibration
             m_metresLine = metresLine;
-            form->setRowVisible(metresLine, false);
-            m_thresholdMetres->hide();
         }
         m_rows.push_back(row);
     }

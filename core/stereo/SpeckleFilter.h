@@ -9,7 +9,7 @@ namespace stereoavoid {
 // cv::filterSpeckles for 16-bit disparity maps, with the same result, on every thread: a speckle
 // is a 4-connected region of pixels other than newValue whose neighbours differ by at most
 // maxDiff; a region of at most maxSize pixels becomes newValue. Regions are found as runs along
-// the rows, joined row to row within bands matched in parallel, then across the bands; OpenCV's
+// the rows, joined row to row within bands labelled in parallel, then across the bands; OpenCV's
 // flood fill visits every pixel on one thread and was a sixth of the SAD matcher's time.
 // Buffers are kept between calls.
 class SpeckleFilter
